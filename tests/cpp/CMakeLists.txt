@@ -1,0 +1,23 @@
+include(GoogleTest)
+
+# One test program per part, from the files named test_<part>_*.cpp. Each links
+# the same library target that the CLI and the Python module link.
+function(terraclean_add_gtest part)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_${part}_*.cpp)
+  if(NOT sources)
+    return()
+  endif()
+  add_executable(test_${part} ${sources})
+  target_link_libraries(test_${part} PRIVATE terraclean::${part} GTest::gtest_main)
+  target_include_directories(test_${part} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(test_${part} PRIVATE
+    TERRACLEAN_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
+  terraclean_target_defaults(test_${part})
+  gtest_discover_tests(test_${part} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+foreach(part geometry scenario render)
+  if(TARGET terraclean::${part})
+    terraclean_add_gtest(${part})
+  endif()
+endforeach()
