@@ -1,0 +1,25 @@
+#pragma once
+// A small valid scenario as JSON, for tests to break one rule at a time.
+
+#include <nlohmann/json.hpp>
+#include <string>
+
+namespace terraclean::test {
+
+inline nlohmann::ordered_json valid_scenario_json() {
+  return nlohmann::ordered_json::parse(R"({
+    "format": "terraclean-scenario", "version": 1, "name": "fixture",
+    "territory": {"circle": {"center": [0, 0], "radius": 0.5}},
+    "line_width": 0.05,
+    "robot": {"pose": [0.0, 0.0, 0.0], "maneuver_radius": 0.11,
+              "footprint": {"length": 0.15, "width": 0.13}},
+    "objects": [
+      {"id": "can1", "position": [0.25, 0.1], "radius": 0.035},
+      {"id": "box1", "position": [-0.2, 0.2], "radius": 0.05, "shape": "box", "size": [0.07, 0.07], "angle": 0.4, "mass": 0.05}
+    ],
+    "physics": {"floor_friction": 0.35, "object_friction": 0.5, "time_step": 0.0166667},
+    "time_limit": 120
+  })");
+}
+
+}  // namespace terraclean::test
