@@ -1,0 +1,19 @@
+# The native command-line program `terraclean` (ARCHITECTURE.md, "Command-line
+# contract"). pip install puts it on the environment's PATH.
+add_executable(terraclean_cli
+  main.cpp
+  exit_codes.cpp
+  validate_command.cpp
+  generate_command.cpp
+  render_command.cpp
+  examples_command.cpp)
+set_target_properties(terraclean_cli PROPERTIES OUTPUT_NAME terraclean)
+target_link_libraries(terraclean_cli PRIVATE terraclean::scenario terraclean::render CLI11::CLI11)
+target_compile_definitions(terraclean_cli PRIVATE TERRACLEAN_VERSION="${PROJECT_VERSION}")
+terraclean_target_defaults(terraclean_cli)
+
+if(DEFINED SKBUILD_SCRIPTS_DIR)
+  install(TARGETS terraclean_cli RUNTIME DESTINATION ${SKBUILD_SCRIPTS_DIR})
+else()
+  install(TARGETS terraclean_cli RUNTIME DESTINATION bin)
+endif()
