@@ -1,0 +1,11 @@
+# The pybind11 module terraclean._core: one bind_<part>.cpp per part, thin
+# wrappers over the same library targets that the CLI links.
+pybind11_add_module(_core
+  module.cpp
+  json_convert.cpp
+  bind_scenario.cpp
+  bind_render.cpp)
+target_link_libraries(_core PRIVATE terraclean::scenario terraclean::render opencv_imgcodecs)
+target_compile_definitions(_core PRIVATE TERRACLEAN_VERSION="${PROJECT_VERSION}")
+terraclean_target_defaults(_core)
+install(TARGETS _core LIBRARY DESTINATION terraclean)

@@ -1,0 +1,11 @@
+#pragma once
+// One wrap function per part; module.cpp calls them all.
+
+#include <pybind11/pybind11.h>
+
+namespace terraclean::bindings {
+
+void bind_scenario(pybind11::module_& module);
+void bind_render(pybind11::module_& module);
+
+}  // namespace terraclean::bindings

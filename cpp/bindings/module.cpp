@@ -1,0 +1,12 @@
+// terraclean._core: the compiled core of the terraclean package.
+
+#include <pybind11/pybind11.h>
+
+#include "bindings.hpp"
+
+PYBIND11_MODULE(_core, module) {
+  module.doc() = "terraclean's C++ core: scenarios, geometry and pictures";
+  module.attr("__version__") = TERRACLEAN_VERSION;
+  terraclean::bindings::bind_scenario(module);
+  terraclean::bindings::bind_render(module);
+}
