@@ -1,0 +1,47 @@
+#!/usr/bin/env bash
+# Installs everything terraclean needs on a fresh Debian 12 machine: the
+# system -dev packages (only those missing), a virtual environment in .venv,
+# and the package itself with its test extras. Safe to run again.
+#
+#   bash scripts/setup.sh            # then: source .venv/bin/activate
+#
+# Environment: TERRACLEAN_VENV (default .venv), TERRACLEAN_BUILD_DIR (where
+# pip keeps the CMake build, default build/release), PYTHON (default python3).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+apt_packages=(
+  build-essential cmake ninja-build pkg-config
+  libeigen3-dev libbox2d-dev nlohmann-json3-dev libcli11-dev
+  libopencv-dev libopencv-contrib-dev
+  libgtest-dev libbenchmark-dev
+)
+
+missing=()
+for package in "${apt_packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "install ok installed" || missing+=("$package")
+done
+if ((${#missing[@]})); then
+  echo "==> installing system packages: ${missing[*]}"
+  sudo_cmd=()
+  if [[ $(id -u) -ne 0 ]]; then
+    command -v sudo >/dev/null || { echo "need root (or sudo) to install: ${missing[*]}" >&2; exit 1; }
+    sudo_cmd=(sudo)
+  fi
+  "${sudo_cmd[@]}" apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
+
+venv=${TERRACLEAN_VENV:-.venv}
+python=${PYTHON:-python3}
+if [[ ! -x "$venv/bin/python" ]]; then
+  echo "==> creating virtual environment $venv"
+  "$python" -m venv "$venv"
+fi
+"$venv/bin/python" -m pip install --quiet --upgrade pip
+
+build_dir=${TERRACLEAN_BUILD_DIR:-build/release}
+echo "==> building and installing terraclean (C++ core, CLI, Python package) into $venv"
+"$venv/bin/python" -m pip install --quiet ".[test]" \
+  -Cbuild-dir="$build_dir" ${TERRACLEAN_CMAKE_DEFINES:-}
+echo "==> ready: source $venv/bin/activate"
