@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "eigen_near.hpp"
+#include "random_source.hpp"
 #include "terraclean/geometry/convex_region.hpp"
 #include "terraclean/geometry/polygon.hpp"
 
@@ -27,25 +28,11 @@ using terraclean::geometry::RayExit;
 using terraclean::geometry::signed_area;
 using terraclean::geometry::Vec2;
 
-constexpr double kPi = std::numbers::pi;
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-constexpr double kInf = std::numeric_limits<double>::infinity();
+using terraclean::test::kPi;
+using terraclean::test::kNaN;
+using terraclean::test::kInf;
 
-class Rng {
- public:
-  explicit Rng(std::uint64_t seed) : engine_(seed) {}
-  double uniform() { return static_cast<double>(engine_() >> 11) * 0x1.0p-53; }
-  double uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
-  std::size_t index(std::size_t n) { return static_cast<std::size_t>(uniform() * static_cast<double>(n)); }
-  Vec2 in_box(const Vec2& lo, const Vec2& hi) { return {uniform(lo.x(), hi.x()), uniform(lo.y(), hi.y())}; }
-  Vec2 direction() {
-    const double angle = uniform(0.0, 2.0 * kPi);
-    return Vec2(std::cos(angle), std::sin(angle));
-  }
-
- private:
-  std::mt19937_64 engine_;
-};
+using Rng = terraclean::test::RandomSource;
 
 double cross2(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
 

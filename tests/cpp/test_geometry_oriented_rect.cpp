@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "eigen_near.hpp"
+#include "random_source.hpp"
 #include "terraclean/geometry/convex_region.hpp"
 #include "terraclean/geometry/oriented_rect.hpp"
 #include "terraclean/geometry/polygon.hpp"
@@ -25,20 +26,11 @@ using terraclean::geometry::signed_area;
 using terraclean::geometry::unit_vector;
 using terraclean::geometry::Vec2;
 
-constexpr double kPi = std::numbers::pi;
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-constexpr double kInf = std::numeric_limits<double>::infinity();
+using terraclean::test::kPi;
+using terraclean::test::kNaN;
+using terraclean::test::kInf;
 
-class Rng {
- public:
-  explicit Rng(std::uint64_t seed) : engine_(seed) {}
-  double uniform() { return static_cast<double>(engine_() >> 11) * 0x1.0p-53; }
-  double uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
-  Vec2 in_box(double lo, double hi) { return {uniform(lo, hi), uniform(lo, hi)}; }
-
- private:
-  std::mt19937_64 engine_;
-};
+using Rng = terraclean::test::RandomSource;
 
 OrientedRect random_rect(Rng& rng, double spread) {
   return OrientedRect(rng.in_box(-spread, spread), rng.uniform(0.1, 2.0), rng.uniform(0.1, 2.0),

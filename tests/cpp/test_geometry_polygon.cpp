@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "eigen_near.hpp"
+#include "random_source.hpp"
 #include "terraclean/geometry/polygon.hpp"
 
 namespace {
@@ -21,24 +22,11 @@ using terraclean::geometry::signed_area;
 using terraclean::geometry::to_counter_clockwise;
 using terraclean::geometry::Vec2;
 
-constexpr double kPi = std::numbers::pi;
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-constexpr double kInf = std::numeric_limits<double>::infinity();
+using terraclean::test::kPi;
+using terraclean::test::kNaN;
+using terraclean::test::kInf;
 
-/// A deterministic random source with its own uniform conversion (the
-/// standard distributions differ between library implementations).
-class Rng {
- public:
-  explicit Rng(std::uint64_t seed) : engine_(seed) {}
-  /// Uniform in [0, 1).
-  double uniform() { return static_cast<double>(engine_() >> 11) * 0x1.0p-53; }
-  double uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
-  /// Uniform in {0, ..., n - 1}.
-  std::size_t index(std::size_t n) { return static_cast<std::size_t>(uniform() * static_cast<double>(n)); }
-
- private:
-  std::mt19937_64 engine_;
-};
+using Rng = terraclean::test::RandomSource;
 
 /// A random strictly convex polygon, counter-clockwise: points on a rotated
 /// ellipse at increasing angles, no gap smaller than 2 pi / (5 n).

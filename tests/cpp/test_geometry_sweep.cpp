@@ -9,6 +9,7 @@
 #include <random>
 #include <vector>
 
+#include "random_source.hpp"
 #include "terraclean/geometry/convex_region.hpp"
 #include "terraclean/geometry/sweep.hpp"
 
@@ -22,20 +23,10 @@ using terraclean::geometry::swept_disc_clearance;
 using terraclean::geometry::swept_disc_inside;
 using terraclean::geometry::Vec2;
 
-constexpr double kPi = std::numbers::pi;
-constexpr double kInf = std::numeric_limits<double>::infinity();
+using terraclean::test::kPi;
+using terraclean::test::kInf;
 
-class Rng {
- public:
-  explicit Rng(std::uint64_t seed) : engine_(seed) {}
-  double uniform() { return static_cast<double>(engine_() >> 11) * 0x1.0p-53; }
-  double uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
-  std::size_t index(std::size_t n) { return static_cast<std::size_t>(uniform() * static_cast<double>(n)); }
-  Vec2 in_box(double lo, double hi) { return {uniform(lo, hi), uniform(lo, hi)}; }
-
- private:
-  std::mt19937_64 engine_;
-};
+using Rng = terraclean::test::RandomSource;
 
 ConvexRegion random_region(Rng& rng) {
   if (rng.uniform() < 0.3) {
