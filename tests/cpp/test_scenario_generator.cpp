@@ -76,7 +76,7 @@ TEST(Generator, BytesAreFixedAcrossMachines) {
   options.territory_size = 2.0;
   options.min_gap = 0.22;
   const std::string text = dump_scenario(generate(options));
-  EXPECT_EQ(fnv1a(text), 0xdc3dfe0b91dba3a6ULL) << text;
+  EXPECT_EQ(fnv1a(text), 0x5dcdc52213b80e90ULL) << text;
 }
 
 TEST(Generator, OutputIsValidWithTheRequestedGaps) {
@@ -149,6 +149,30 @@ TEST(Generator, SpecsParseAndRejectGarbage) {
   EXPECT_THROW(parse_territory_spec("circle:one", options), GeneratorError);
   EXPECT_THROW(parse_territory_spec("circle", options), GeneratorError);
   EXPECT_THROW(parse_radius_spec("0.1:x", options), GeneratorError);
+}
+
+TEST(Generator, RadiiStayInTheirRangeAfterRounding) {
+  GeneratorOptions options;
+  options.objects = 40;
+  options.radius_min = 0.03005;
+  options.radius_max = 0.0301;
+  for (const Object& o : generate(options).objects) {
+    EXPECT_GE(o.radius, 0.03005);
+    EXPECT_LE(o.radius, 0.0301);
+  }
+  options.radius_min = 0.00001;  // below the 0.1 mm resolution
+  EXPECT_THROW(generate(options), GeneratorError);
+}
+
+TEST(Generator, RobotThatCannotTurnInItsDiscIsAnOptionError) {
+  GeneratorOptions options;
+  options.robot.maneuver_radius = 0.05;  // footprint circumradius is 0.099
+  try {
+    generate(options);
+    FAIL();
+  } catch (const GeneratorError& error) {
+    EXPECT_NE(std::string(error.what()).find("maneuver-radius"), std::string::npos) << error.what();
+  }
 }
 
 TEST(Generator, ZeroObjects) {

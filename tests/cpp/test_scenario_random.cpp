@@ -50,9 +50,17 @@ TEST(ScenarioLoaderContract, TruncatedAndCorruptedExamples) {
   }
 }
 
-TEST(ScenarioLoaderContract, DeepNesting) {
+TEST(ScenarioLoaderContract, DeepNestingIsRefusedNotPrinted) {
   expect_contract(std::string(100000, '['));
   expect_contract("{\"objects\": " + std::string(5000, '[') + std::string(5000, ']') + "}");
+  // An unknown key's value is quoted in the message: it must not recurse 100000 deep.
+  expect_contract("{\"x\": " + std::string(100000, '[') + std::string(100000, ']') + "}");
+  try {
+    parse_scenario("{\"x\": " + std::string(100, '[') + std::string(100, ']') + "}");
+    FAIL();
+  } catch (const ScenarioError& error) {
+    EXPECT_NE(std::string(error.what()).find("nested deeper than 64"), std::string::npos) << error.what();
+  }
 }
 
 }  // namespace

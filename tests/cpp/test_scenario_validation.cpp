@@ -174,6 +174,16 @@ TEST(Validation, EveryProblemIsListedNotOnlyTheFirst) {
   }
 }
 
+TEST(Validation, IdsAreQuotedAsJsonInMessages) {
+  Json document = test::valid_scenario_json();
+  document["objects"][0]["id"] = "a\"\nb";
+  document["objects"][1]["id"] = "a\"\nb";
+  const std::vector<Problem> problems = problems_of(document);
+  ASSERT_EQ(problems.size(), 1u);
+  EXPECT_EQ(problems[0].value, "\"a\\\"\\nb\"");
+  EXPECT_EQ(problems[0].message().find('\n'), std::string::npos);
+}
+
 TEST(Validation, AMissingFieldDoesNotAlsoReportBogusRelations) {
   Json document = test::valid_scenario_json();
   document["objects"][0].erase("position");  // would default to the robot's position

@@ -15,16 +15,16 @@ namespace terraclean::scenario {
 std::string read_file(const std::string& path) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec)) {
-    throw std::runtime_error(path + ": is a directory, not a file");
+    throw FileError(path + ": is a directory, not a file");
   }
   std::ifstream in(path, std::ios::binary);
   if (!in) {
-    throw std::runtime_error(path + ": cannot open for reading: " + std::strerror(errno));
+    throw FileError(path + ": cannot open for reading: " + std::strerror(errno));
   }
   std::ostringstream contents;
   contents << in.rdbuf();
   if (in.bad()) {
-    throw std::runtime_error(path + ": read failed: " + std::strerror(errno));
+    throw FileError(path + ": read failed: " + std::strerror(errno));
   }
   return std::move(contents).str();
 }
@@ -33,7 +33,7 @@ void write_file_atomically(const std::string& path, std::string_view bytes) {
   namespace fs = std::filesystem;
   const fs::path target(path);
   if (target.filename().empty()) {
-    throw std::runtime_error(path + ": not a file name");
+    throw FileError(path + ": not a file name");
   }
   const fs::path folder = target.has_parent_path() ? target.parent_path() : fs::path(".");
   // A per-process name: two writers of the same file never share a temporary.
@@ -42,7 +42,7 @@ void write_file_atomically(const std::string& path, std::string_view bytes) {
 
   std::FILE* file = std::fopen(temporary.c_str(), "wb");
   if (file == nullptr) {
-    throw std::runtime_error(path + ": cannot write: " + std::strerror(errno));
+    throw FileError(path + ": cannot write: " + std::strerror(errno));
   }
   const bool written = std::fwrite(bytes.data(), 1, bytes.size(), file) == bytes.size();
   const bool flushed = std::fflush(file) == 0 && ::fsync(::fileno(file)) == 0;
@@ -50,13 +50,13 @@ void write_file_atomically(const std::string& path, std::string_view bytes) {
   const bool closed = std::fclose(file) == 0;
   if (!written || !flushed || !closed) {
     std::remove(temporary.c_str());
-    throw std::runtime_error(path + ": write failed: " + std::strerror(saved_errno));
+    throw FileError(path + ": write failed: " + std::strerror(saved_errno));
   }
   std::error_code ec;
   fs::rename(temporary, target, ec);
   if (ec) {
     std::remove(temporary.c_str());
-    throw std::runtime_error(path + ": cannot replace: " + ec.message());
+    throw FileError(path + ": cannot replace: " + ec.message());
   }
 }
 

@@ -1,5 +1,6 @@
 #include "terraclean/scenario/generator.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <numbers>
@@ -20,7 +21,9 @@ using detail::number_text;
 /// files are short and the checks run on the numbers that are written.
 constexpr double kQuantum = 1e-4;
 
-double quantise(double value) { return std::round(value / kQuantum) * kQuantum; }
+/// Rounds to a multiple of kQuantum, as the nearest double to that decimal
+/// (so files hold 0.2478, not 0.24780000000000002).
+double quantise(double value) { return std::round(value * 1e4) / 1e4; }
 
 void require(bool ok, const std::string& option, const std::string& rule, double value) {
   if (!ok) {
@@ -34,8 +37,10 @@ void check_options(const GeneratorOptions& options) {
   require(std::isfinite(options.territory_size) && options.territory_size > 0.0, "territory size", "must be > 0",
           options.territory_size);
   require(std::isfinite(options.min_gap) && options.min_gap >= 0.0, "min-gap", "must be >= 0", options.min_gap);
-  require(std::isfinite(options.radius_min) && options.radius_min > 0.0, "radius", "minimum must be > 0",
-          options.radius_min);
+  require(std::isfinite(options.territory_size) && options.territory_size <= 1e6, "territory size",
+          "must be <= 1e6 m", options.territory_size);
+  require(std::isfinite(options.radius_min) && options.radius_min >= kQuantum, "radius",
+          "minimum must be >= " + number_text(kQuantum) + " m (the coordinate resolution)", options.radius_min);
   require(std::isfinite(options.radius_max) && options.radius_max >= options.radius_min, "radius",
           "maximum must be >= the minimum " + number_text(options.radius_min), options.radius_max);
   require(std::isfinite(options.boundary_gap) && options.boundary_gap >= 0.0, "boundary-gap", "must be >= 0",
@@ -43,6 +48,10 @@ void check_options(const GeneratorOptions& options) {
   require(std::isfinite(options.robot_gap) && options.robot_gap >= 0.0, "robot-gap", "must be >= 0",
           options.robot_gap);
   require(options.max_attempts > 0, "max-attempts", "must be > 0", options.max_attempts);
+  require(std::isfinite(options.robot.maneuver_radius) && options.robot.maneuver_radius >= options.robot.circumradius(),
+          "maneuver-radius",
+          "must be >= the footprint's circumscribed radius " + number_text(options.robot.circumradius()) + " m",
+          options.robot.maneuver_radius);
 }
 
 std::string territory_text(const GeneratorOptions& options) {
@@ -121,9 +130,11 @@ void place_objects(const GeneratorOptions& options, Rng& rng, Scenario& scenario
   for (int k = 0; k < options.objects; ++k) {
     bool placed = false;
     for (int attempt = 0; attempt < options.max_attempts && !placed; ++attempt) {
-      const double radius = options.radius_max > options.radius_min
-                                ? quantise(rng.uniform(options.radius_min, options.radius_max))
-                                : options.radius_min;
+      const double radius =
+          options.radius_max > options.radius_min
+              ? std::clamp(quantise(rng.uniform(options.radius_min, options.radius_max)), options.radius_min,
+                           options.radius_max)
+              : options.radius_min;
       const Vec2 position = random_point(rng, bounds);
       placed = scenario.territory.contains_disc({position, radius + options.boundary_gap}) &&
                (position - robot_disc.center).norm() >= robot_disc.radius + radius &&

@@ -17,12 +17,12 @@ std::string one_line(const Json& value) {
     std::string text = "{";
     bool first = true;
     for (const auto& [key, item] : value.items()) {
-      text += (first ? "" : ", ") + Json(key).dump() + ": " + one_line(item);
+      text += (first ? "" : ", ") + one_line(Json(key)) + ": " + one_line(item);
       first = false;
     }
     return text + "}";
   }
-  return value.dump();
+  return value.dump(-1, ' ', false, Json::error_handler_t::replace);  // bad UTF-8 becomes U+FFFD
 }
 
 /// Appends `value`, whose line already holds `used` characters.
@@ -47,7 +47,7 @@ void write(const Json& value, std::size_t indent, std::size_t used, std::size_t 
   out += "{\n";
   std::size_t i = 0;
   for (const auto& [key, item] : value.items()) {
-    const std::string prefix = inner + Json(key).dump() + ": ";
+    const std::string prefix = inner + one_line(Json(key)) + ": ";
     out += prefix;
     write(item, indent + 2, prefix.size() + 1, width, out);
     out += ++i < value.size() ? ",\n" : "\n";

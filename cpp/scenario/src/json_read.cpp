@@ -373,10 +373,25 @@ Scenario scenario_from_json(const Json& document, const std::string& source) {
   return scenario;
 }
 
+/// Deeper documents are refused while parsing: a scenario needs 4 levels, and
+/// printing or walking a very deep value would exhaust the stack.
+constexpr int kMaxNesting = 64;
+
+struct TooDeep {};
+
 Scenario parse_scenario(std::string_view text, const std::string& source) {
   Json document;
+  const Json::parser_callback_t limit_depth = [](int depth, Json::parse_event_t, Json&) {
+    if (depth > kMaxNesting) {
+      throw TooDeep{};
+    }
+    return true;
+  };
   try {
-    document = Json::parse(text.begin(), text.end());
+    document = Json::parse(text.begin(), text.end(), limit_depth);
+  } catch (const TooDeep&) {
+    throw ScenarioError(source, {{"", "malformed JSON: nested deeper than " + std::to_string(kMaxNesting) +
+                                          " levels", ""}});
   } catch (const Json::parse_error& error) {
     const auto [line, column] = line_and_column(text, error.byte);
     throw ScenarioError(source, {{"line " + std::to_string(line) + ", column " + std::to_string(column),

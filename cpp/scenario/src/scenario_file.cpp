@@ -27,7 +27,7 @@ Scenario load_scenario(const std::string& path_or_example) {
     std::string text;
     try {
       text = read_file(path_or_example);
-    } catch (const std::runtime_error& error) {
+    } catch (const FileError& error) {
       throw ScenarioError(path_or_example, {{"", "cannot read the file", error.what()}});
     }
     return parse_scenario(text, path_or_example);

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <limits>
 #include <numbers>
+#include <vector>
 
 namespace terraclean::scenario {
 namespace {
@@ -18,12 +19,25 @@ std::string format(const char* pattern, double a, double b = 0.0, double c = 0.0
 }  // namespace
 
 double smallest_object_gap(const Scenario& scenario) {
+  // Sweep along x: once the x distance alone exceeds the best gap found, no
+  // later object can do better.
+  std::vector<const Object*> objects;
+  double largest_radius = 0.0;
+  for (const Object& object : scenario.objects) {
+    objects.push_back(&object);
+    largest_radius = std::max(largest_radius, object.radius);
+  }
+  std::sort(objects.begin(), objects.end(),
+            [](const Object* a, const Object* b) { return a->position.x() < b->position.x(); });
   double gap = std::numeric_limits<double>::infinity();
-  const std::vector<Object>& objects = scenario.objects;
   for (std::size_t i = 0; i < objects.size(); ++i) {
     for (std::size_t j = i + 1; j < objects.size(); ++j) {
-      const double distance = (objects[i].position - objects[j].position).norm();
-      gap = std::min(gap, distance - objects[i].radius - objects[j].radius);
+      const double dx = objects[j]->position.x() - objects[i]->position.x();
+      if (dx - objects[i]->radius - largest_radius >= gap) {
+        break;
+      }
+      const double distance = (objects[i]->position - objects[j]->position).norm();
+      gap = std::min(gap, distance - objects[i]->radius - objects[j]->radius);
     }
   }
   return gap;

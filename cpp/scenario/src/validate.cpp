@@ -67,7 +67,7 @@ class Checker {
 std::string object_path(std::size_t index) { return "/objects/" + std::to_string(index); }
 
 std::string object_name(const Scenario& scenario, std::size_t index) {
-  return object_path(index) + " (\"" + scenario.objects[index].id + "\")";
+  return object_path(index) + " (" + json_text(nlohmann::ordered_json(scenario.objects[index].id)) + ")";
 }
 
 /// True if the two objects' bodies (real shapes) share interior points.
@@ -127,7 +127,7 @@ Soundness check_values(const Scenario& scenario, const ReadParts& read, Checker&
   check.positive("/robot/wheel_base", robot.wheel_base);
   check.positive("/robot/mass", robot.mass);
   const bool marker_sound = check.positive("/robot/marker_size", robot.marker_size);
-  if (robot_sound) {
+  if (robot_sound && read.robot) {
     const double circumradius = robot.circumradius();
     if (circumradius > robot.maneuver_radius) {
       check.fail("/robot/footprint",
@@ -150,7 +150,7 @@ Soundness check_values(const Scenario& scenario, const ReadParts& read, Checker&
       check.fail(path + "/id", "must not be empty", "\"\"");
     } else if (auto [it, inserted] = first_with_id.emplace(object.id, i); !inserted) {
       check.fail(path + "/id", "must be unique (also at " + object_path(it->second) + "/id)",
-                 "\"" + object.id + "\"");
+                 json_text(nlohmann::ordered_json(object.id)));
     }
     bool object_sound = check.finite(path + "/position", object.position);
     object_sound &= check.positive(path + "/radius", object.radius);
