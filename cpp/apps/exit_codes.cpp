@@ -3,6 +3,7 @@
 #include <iostream>
 #include <stdexcept>
 
+#include "terraclean/scenario/file_io.hpp"
 #include "terraclean/scenario/generator.hpp"
 #include "terraclean/scenario/problem.hpp"
 
@@ -20,7 +21,7 @@ int run_reporting_errors(const std::function<int()>& command) {
   } catch (const std::invalid_argument& error) {
     std::cerr << "terraclean: " << error.what() << '\n';
     return kBadInput;
-  } catch (const std::runtime_error& error) {
+  } catch (const scenario::FileError& error) {
     // Files that cannot be read or written: the message names the path.
     std::cerr << "terraclean: " << error.what() << '\n';
     return kBadInput;

@@ -27,7 +27,9 @@ void add_generate_command(CLI::App& app, int& status) {
   auto* command = app.add_subcommand("generate", "Write a random valid scenario");
   auto args = std::make_shared<GenerateArguments>();
   scenario::GeneratorOptions& options = args->options;
-  command->add_option("--seed", options.seed, "Random seed")->capture_default_str();
+  command->add_option("--seed", options.seed, "Random seed, 0 to 2^64-1")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   command->add_option("--objects", options.objects, "Number of objects")->capture_default_str();
   command->add_option("--territory", args->territory, "circle:RADIUS or square:SIDE, in metres")
       ->capture_default_str();

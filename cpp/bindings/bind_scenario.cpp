@@ -11,6 +11,7 @@
 #include "bindings.hpp"
 #include "json_convert.hpp"
 #include "terraclean/scenario/examples.hpp"
+#include "terraclean/scenario/file_io.hpp"
 #include "terraclean/scenario/generator.hpp"
 #include "terraclean/scenario/json.hpp"
 #include "terraclean/scenario/problem.hpp"
@@ -45,10 +46,25 @@ std::string describe(const Scenario& s) {
          std::to_string(s.objects.size()) + " objects>";
 }
 
+void set_generator_option(scenario::GeneratorOptions& options, const std::string& key, const py::handle& value);
+
+/// GeneratorOptions from terraclean.generate's keyword arguments.
 scenario::GeneratorOptions generator_options(const py::kwargs& kwargs) {
   scenario::GeneratorOptions options;
   for (const auto& [key_handle, value] : kwargs) {
     const std::string key = key_handle.cast<std::string>();
+    try {
+      set_generator_option(options, key, value);
+    } catch (const py::cast_error&) {
+      throw py::type_error("generate(): " + key + " has the wrong type or is out of range, got " +
+                           py::repr(value).cast<std::string>());
+    }
+  }
+  return options;
+}
+
+void set_generator_option(scenario::GeneratorOptions& options, const std::string& key, const py::handle& value) {
+  {
     if (key == "seed") {
       options.seed = value.cast<std::uint64_t>();
     } else if (key == "objects") {
@@ -79,7 +95,6 @@ scenario::GeneratorOptions generator_options(const py::kwargs& kwargs) {
       throw py::type_error("generate() got an unexpected keyword argument '" + key + "'");
     }
   }
-  return options;
 }
 
 }  // namespace
@@ -95,6 +110,7 @@ void bind_scenario(py::module_& m) {
     }
   });
   py::register_exception<scenario::GeneratorError>(m, "GeneratorError", PyExc_ValueError);
+  py::register_exception<scenario::FileError>(m, "FileError", PyExc_OSError);
 
   py::class_<geometry::ConvexRegion>(m, "Territory", "The territory A: a disc or a convex polygon [m].")
       .def_property_readonly("is_circle", &geometry::ConvexRegion::is_circle)

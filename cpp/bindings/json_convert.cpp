@@ -8,7 +8,14 @@ using Json = nlohmann::ordered_json;
 
 namespace {
 
-Json convert(py::handle value, const std::string& path) {
+/// As deep as the scenario reader accepts; also stops reference cycles.
+constexpr std::size_t kMaxDepth = 64;
+
+Json convert(py::handle value, const std::string& path, std::size_t depth) {
+  if (depth > kMaxDepth) {
+    throw py::value_error((path.empty() ? "/" : path) + ": nested deeper than " + std::to_string(kMaxDepth) +
+                          " levels (or a reference cycle)");
+  }
   if (value.is_none()) {
     return nullptr;
   }
@@ -16,10 +23,15 @@ Json convert(py::handle value, const std::string& path) {
     return value.cast<bool>();
   }
   if (py::isinstance<py::str>(value)) {
-    return value.cast<std::string>();
+    try {
+      return value.cast<std::string>();
+    } catch (const py::cast_error&) {
+      PyErr_Clear();
+      throw py::value_error((path.empty() ? "/" : path) + ": must be valid Unicode text (no lone surrogates)");
+    }
   }
   if (py::hasattr(value, "dtype") && py::hasattr(value, "tolist")) {
-    return convert(value.attr("tolist")(), path);  // numpy scalars and arrays
+    return convert(value.attr("tolist")(), path, depth + 1);  // numpy scalars and arrays
   }
   if (py::isinstance<py::float_>(value)) {
     return value.cast<double>();
@@ -46,7 +58,7 @@ Json convert(py::handle value, const std::string& path) {
                              py::repr(key).cast<std::string>());
       }
       const std::string name = key.cast<std::string>();
-      object[name] = convert(item, path + "/" + name);
+      object[name] = convert(item, path + "/" + name, depth + 1);
     }
     return object;
   }
@@ -54,7 +66,7 @@ Json convert(py::handle value, const std::string& path) {
     Json array = Json::array();
     std::size_t index = 0;
     for (const py::handle item : value) {
-      array.push_back(convert(item, path + "/" + std::to_string(index++)));
+      array.push_back(convert(item, path + "/" + std::to_string(index++), depth + 1));
     }
     return array;
   }
@@ -64,7 +76,7 @@ Json convert(py::handle value, const std::string& path) {
 
 }  // namespace
 
-Json to_json(py::handle value) { return convert(value, ""); }
+Json to_json(py::handle value) { return convert(value, "", 0); }
 
 py::object to_python(const Json& value) {
   switch (value.type()) {

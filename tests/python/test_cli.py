@@ -93,3 +93,13 @@ def test_examples_lists_and_prints(cli):
     printed = run(cli, "examples", "fig7")
     assert json.loads(printed.stdout)["name"].startswith("fig7")
     assert run(cli, "examples", "nope").returncode == 2
+
+
+def test_negative_seed_is_refused(cli):
+    assert run(cli, "generate", "--seed", "-1").returncode == 2
+
+
+def test_invalid_utf8_name_is_not_an_internal_error(cli):
+    result = subprocess.run([cli.encode(), b"generate", b"--name", b"\xff"], capture_output=True, timeout=60)
+    assert result.returncode == 0, result.stderr
+    assert json.loads(result.stdout)["name"] == "\ufffd"

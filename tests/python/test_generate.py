@@ -42,3 +42,10 @@ def test_impossible_packing_is_a_clear_error():
 def test_bad_territory_spec():
     with pytest.raises(terraclean.GeneratorError, match="circle:RADIUS or square:SIDE"):
         terraclean.generate(territory="triangle:1")
+
+
+@pytest.mark.parametrize("kwargs", [{"seed": -1}, {"objects": "3"}, {"objects": 2**40}, {"radius": (1, 2, 3)}])
+def test_wrong_argument_types_name_the_argument(kwargs):
+    (name,) = kwargs
+    with pytest.raises(TypeError, match=name):
+        terraclean.generate(**kwargs)

@@ -119,3 +119,23 @@ def test_problem_error_pickles(valid_dict):
 
 def test_summary_mentions_the_guarantee():
     assert "no guarantee" in Scenario.load("fig10").summary()
+
+
+def test_reference_cycle_is_a_value_error_not_a_crash():
+    cycle: list = []
+    cycle.append(cycle)
+    with pytest.raises(ValueError, match="nested deeper than 64"):
+        Scenario.from_dict({"objects": cycle})
+
+
+def test_lone_surrogate_is_a_value_error(valid_dict):
+    with pytest.raises(ValueError, match="/name: must be valid Unicode"):
+        Scenario.from_dict({**valid_dict, "name": "\ud800"})
+
+
+def test_file_problems_are_os_errors(tmp_path, valid_dict):
+    scenario = Scenario.from_dict(valid_dict)
+    with pytest.raises(OSError, match="missing"):
+        scenario.save(tmp_path / "missing" / "s.json")
+    with pytest.raises(OSError):
+        scenario.render(tmp_path / "missing" / "s.png")

@@ -134,15 +134,15 @@ cv::Mat render_scenario(const scenario::Scenario& scenario, const TopDownOptions
 }
 
 void save_png(const cv::Mat& image, const std::string& path) {
-  if (image.empty()) throw std::runtime_error(path + ": cannot save an empty image as PNG");
+  if (image.empty()) throw scenario::FileError(path + ": cannot save an empty image as PNG");
   std::vector<uchar> bytes;
   bool encoded = false;
   try {
     encoded = cv::imencode(".png", image, bytes);
   } catch (const cv::Exception& error) {
-    throw std::runtime_error(path + ": PNG encoding failed: " + error.what());
+    throw scenario::FileError(path + ": PNG encoding failed: " + error.what());
   }
-  if (!encoded) throw std::runtime_error(path + ": PNG encoding failed");
+  if (!encoded) throw scenario::FileError(path + ": PNG encoding failed");
   scenario::write_file_atomically(path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
 }
 
