@@ -46,7 +46,38 @@ std::string describe(const Scenario& s) {
          std::to_string(s.objects.size()) + " objects>";
 }
 
-void set_generator_option(scenario::GeneratorOptions& options, const std::string& key, const py::handle& value);
+/// Sets one of terraclean.generate's keyword arguments.
+void set_generator_option(scenario::GeneratorOptions& options, const std::string& key, const py::handle& value) {
+  if (key == "seed") {
+    options.seed = value.cast<std::uint64_t>();
+  } else if (key == "objects") {
+    options.objects = value.cast<int>();
+  } else if (key == "territory") {
+    scenario::parse_territory_spec(value.cast<std::string>(), options);
+  } else if (key == "min_gap") {
+    options.min_gap = value.cast<double>();
+  } else if (key == "radius") {
+    if (py::isinstance<py::tuple>(value) || py::isinstance<py::list>(value)) {
+      const auto range = value.cast<std::pair<double, double>>();
+      options.radius_min = range.first;
+      options.radius_max = range.second;
+    } else {
+      options.radius_min = options.radius_max = value.cast<double>();
+    }
+  } else if (key == "boundary_gap") {
+    options.boundary_gap = value.cast<double>();
+  } else if (key == "robot_gap") {
+    options.robot_gap = value.cast<double>();
+  } else if (key == "maneuver_radius") {
+    options.robot.maneuver_radius = value.cast<double>();
+  } else if (key == "max_attempts") {
+    options.max_attempts = value.cast<int>();
+  } else if (key == "name") {
+    options.name = value.is_none() ? "" : value.cast<std::string>();
+  } else {
+    throw py::type_error("generate() got an unexpected keyword argument '" + key + "'");
+  }
+}
 
 /// GeneratorOptions from terraclean.generate's keyword arguments.
 scenario::GeneratorOptions generator_options(const py::kwargs& kwargs) {
@@ -61,40 +92,6 @@ scenario::GeneratorOptions generator_options(const py::kwargs& kwargs) {
     }
   }
   return options;
-}
-
-void set_generator_option(scenario::GeneratorOptions& options, const std::string& key, const py::handle& value) {
-  {
-    if (key == "seed") {
-      options.seed = value.cast<std::uint64_t>();
-    } else if (key == "objects") {
-      options.objects = value.cast<int>();
-    } else if (key == "territory") {
-      scenario::parse_territory_spec(value.cast<std::string>(), options);
-    } else if (key == "min_gap") {
-      options.min_gap = value.cast<double>();
-    } else if (key == "radius") {
-      if (py::isinstance<py::tuple>(value) || py::isinstance<py::list>(value)) {
-        const auto range = value.cast<std::pair<double, double>>();
-        options.radius_min = range.first;
-        options.radius_max = range.second;
-      } else {
-        options.radius_min = options.radius_max = value.cast<double>();
-      }
-    } else if (key == "boundary_gap") {
-      options.boundary_gap = value.cast<double>();
-    } else if (key == "robot_gap") {
-      options.robot_gap = value.cast<double>();
-    } else if (key == "maneuver_radius") {
-      options.robot.maneuver_radius = value.cast<double>();
-    } else if (key == "max_attempts") {
-      options.max_attempts = value.cast<int>();
-    } else if (key == "name") {
-      options.name = value.is_none() ? "" : value.cast<std::string>();
-    } else {
-      throw py::type_error("generate() got an unexpected keyword argument '" + key + "'");
-    }
-  }
 }
 
 }  // namespace
