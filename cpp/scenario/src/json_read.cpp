@@ -35,8 +35,6 @@ std::string pointer_key(std::string_view key) {
   return escaped;
 }
 
-bool is_number(const Json& value) { return value.is_number(); }
-
 /// Walks the document, filling a Scenario and collecting problems.
 class Reader {
  public:
@@ -94,7 +92,7 @@ class Reader {
     if (value == nullptr) {
       return;
     }
-    if (!is_number(*value)) {
+    if (!value->is_number()) {
       fail(path + "/" + std::string(key), "must be a number", json_text(*value));
       return;
     }
@@ -106,7 +104,7 @@ class Reader {
                                              std::string_view shape) {
     bool ok = value.is_array() && value.size() == count;
     for (std::size_t i = 0; ok && i < count; ++i) {
-      ok = is_number(value[i]);
+      ok = value[i].is_number();
     }
     if (!ok) {
       fail(path, "must be " + std::string(shape), json_text(value));
@@ -148,7 +146,7 @@ class Reader {
       }
     }
     if (const Json* version = member(document, "", "version", false)) {
-      if (!is_number(*version) || version->get<double>() != kScenarioVersion) {
+      if (!version->is_number() || version->get<double>() != kScenarioVersion) {
         fail("/version", "must be " + std::to_string(kScenarioVersion), json_text(*version));
       }
     }
