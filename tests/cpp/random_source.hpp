@@ -8,6 +8,7 @@
 #include <limits>
 #include <numbers>
 #include <random>
+#include <vector>
 
 #include "terraclean/geometry/types.hpp"
 
@@ -31,6 +32,29 @@ class RandomSource {
   Vec2 in_box(double lo, double hi) { return {uniform(lo, hi), uniform(lo, hi)}; }
   /// Uniform in the box with corners lo and hi.
   Vec2 in_box(const Vec2& lo, const Vec2& hi) { return {uniform(lo.x(), hi.x()), uniform(lo.y(), hi.y())}; }
+  /// A random strictly convex polygon, counter-clockwise: points on a rotated
+  /// ellipse at increasing angles, no gap smaller than 2 pi / (5 n).
+  std::vector<Vec2> convex_polygon(std::size_t n) {
+    std::vector<double> gaps(n);
+    double total = 0.0;
+    for (double& gap : gaps) {
+      gap = uniform(0.2, 1.0);
+      total += gap;
+    }
+    const double semi_x = uniform(0.3, 3.0);
+    const double semi_y = uniform(0.3, 3.0);
+    const Vec2 u = direction();
+    const Vec2 center(uniform(-5.0, 5.0), uniform(-5.0, 5.0));
+    const Vec2 v(-u.y(), u.x());
+    std::vector<Vec2> vertices;
+    double angle = uniform(0.0, 2.0 * kPi);
+    for (const double gap : gaps) {
+      vertices.push_back(center + semi_x * std::cos(angle) * u + semi_y * std::sin(angle) * v);
+      angle += 2.0 * kPi * gap / total;
+    }
+    return vertices;
+  }
+
   /// A unit vector in a uniformly random direction.
   Vec2 direction() {
     const double angle = uniform(0.0, 2.0 * kPi);

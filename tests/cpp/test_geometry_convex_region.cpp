@@ -36,26 +36,11 @@ using Rng = terraclean::test::RandomSource;
 
 double cross2(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
 
+/// A random convex polygon, in either orientation (clockwise input is allowed).
 std::vector<Vec2> random_convex_polygon(Rng& rng, std::size_t n) {
-  std::vector<double> gaps(n);
-  double total = 0.0;
-  for (double& gap : gaps) {
-    gap = rng.uniform(0.2, 1.0);
-    total += gap;
-  }
-  const double semi_x = rng.uniform(0.3, 3.0);
-  const double semi_y = rng.uniform(0.3, 3.0);
-  const Vec2 u = rng.direction();
-  const Vec2 v(-u.y(), u.x());
-  const Vec2 center(rng.uniform(-5.0, 5.0), rng.uniform(-5.0, 5.0));
-  std::vector<Vec2> vertices;
-  double angle = rng.uniform(0.0, 2.0 * kPi);
-  for (const double gap : gaps) {
-    vertices.push_back(center + semi_x * std::cos(angle) * u + semi_y * std::sin(angle) * v);
-    angle += 2.0 * kPi * gap / total;
-  }
+  std::vector<Vec2> vertices = rng.convex_polygon(n);
   if (rng.uniform() < 0.5) {
-    std::reverse(vertices.begin(), vertices.end());  // Clockwise input is allowed too.
+    std::reverse(vertices.begin(), vertices.end());
   }
   return vertices;
 }

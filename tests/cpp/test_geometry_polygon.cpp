@@ -28,30 +28,6 @@ using terraclean::test::kInf;
 
 using Rng = terraclean::test::RandomSource;
 
-/// A random strictly convex polygon, counter-clockwise: points on a rotated
-/// ellipse at increasing angles, no gap smaller than 2 pi / (5 n).
-std::vector<Vec2> random_convex_polygon(Rng& rng, std::size_t n) {
-  std::vector<double> gaps(n);
-  double total = 0.0;
-  for (double& gap : gaps) {
-    gap = rng.uniform(0.2, 1.0);
-    total += gap;
-  }
-  const double semi_x = rng.uniform(0.3, 3.0);
-  const double semi_y = rng.uniform(0.3, 3.0);
-  const double tilt = rng.uniform(0.0, 2.0 * kPi);
-  const Vec2 center(rng.uniform(-5.0, 5.0), rng.uniform(-5.0, 5.0));
-  const Vec2 u(std::cos(tilt), std::sin(tilt));
-  const Vec2 v(-u.y(), u.x());
-  std::vector<Vec2> vertices;
-  double angle = rng.uniform(0.0, 2.0 * kPi);
-  for (const double gap : gaps) {
-    vertices.push_back(center + semi_x * std::cos(angle) * u + semi_y * std::sin(angle) * v);
-    angle += 2.0 * kPi * gap / total;
-  }
-  return vertices;
-}
-
 std::vector<Vec2> regular_polygon(std::size_t n, double radius, const Vec2& center) {
   std::vector<Vec2> vertices;
   for (std::size_t i = 0; i < n; ++i) {
@@ -118,7 +94,7 @@ TEST(PolygonSignedArea, RegularPolygonsMatchTheClosedForm) {
 TEST(PolygonSignedArea, PropertyInvariantUnderRotationOfTheStartAndTranslation) {
   Rng rng(0x5eed0001);
   for (int trial = 0; trial < 500; ++trial) {
-    const std::vector<Vec2> polygon = random_convex_polygon(rng, 3 + rng.index(10));
+    const std::vector<Vec2> polygon = rng.convex_polygon(3 + rng.index(10));
     const double area = signed_area(polygon);
     ASSERT_GT(area, 0.0);
     std::vector<Vec2> rotated = polygon;
@@ -137,7 +113,7 @@ TEST(PolygonSignedArea, PropertyInvariantUnderRotationOfTheStartAndTranslation) 
 TEST(PolygonSignedArea, PropertyEqualsTheSumOfFanTrianglesFromAnInteriorPoint) {
   Rng rng(0x5eed0002);
   for (int trial = 0; trial < 300; ++trial) {
-    const std::vector<Vec2> polygon = random_convex_polygon(rng, 3 + rng.index(10));
+    const std::vector<Vec2> polygon = rng.convex_polygon(3 + rng.index(10));
     Vec2 centroid(0, 0);
     for (const Vec2& p : polygon) {
       centroid += p;
@@ -269,7 +245,7 @@ TEST(PolygonToCounterClockwise, LeavesCounterClockwiseUnchanged) {
 TEST(PolygonCheck, PropertyRandomConvexPolygonsAreValidInBothOrientations) {
   Rng rng(0x5eed0003);
   for (int trial = 0; trial < 1000; ++trial) {
-    const std::vector<Vec2> polygon = random_convex_polygon(rng, 3 + rng.index(14));
+    const std::vector<Vec2> polygon = rng.convex_polygon(3 + rng.index(14));
     ASSERT_EQ(check_convex_polygon(polygon), PolygonDefect::none) << "trial " << trial;
     const std::vector<Vec2> clockwise = reversed(polygon);
     ASSERT_EQ(check_convex_polygon(clockwise), PolygonDefect::none) << "trial " << trial;
@@ -288,7 +264,7 @@ TEST(PolygonCheck, PropertyScrambledConvexPolygonsAreSelfIntersecting) {
   int scrambled = 0;
   for (int trial = 0; trial < 1000; ++trial) {
     const std::size_t n = 4 + rng.index(9);
-    const std::vector<Vec2> polygon = random_convex_polygon(rng, n);
+    const std::vector<Vec2> polygon = rng.convex_polygon(n);
     std::vector<std::size_t> order(n);
     for (std::size_t i = 0; i < n; ++i) {
       order[i] = i;
@@ -321,7 +297,7 @@ TEST(PolygonCheck, PropertyScrambledConvexPolygonsAreSelfIntersecting) {
 TEST(PolygonCheck, PropertyAnEdgeMidpointMakesThePolygonDegenerate) {
   Rng rng(0x5eed0005);
   for (int trial = 0; trial < 500; ++trial) {
-    std::vector<Vec2> polygon = random_convex_polygon(rng, 3 + rng.index(10));
+    std::vector<Vec2> polygon = rng.convex_polygon(3 + rng.index(10));
     const std::size_t i = rng.index(polygon.size());
     const Vec2 midpoint = 0.5 * (polygon[i] + polygon[(i + 1) % polygon.size()]);
     polygon.insert(polygon.begin() + static_cast<std::ptrdiff_t>(i + 1), midpoint);
@@ -335,7 +311,7 @@ TEST(PolygonCheck, PropertyAVertexPushedInsideItsNeighboursChordIsNonConvex) {
   Rng rng(0x5eed0006);
   int pushed = 0;
   for (int trial = 0; trial < 500; ++trial) {
-    std::vector<Vec2> polygon = random_convex_polygon(rng, 4 + rng.index(10));
+    std::vector<Vec2> polygon = rng.convex_polygon(4 + rng.index(10));
     const std::size_t n = polygon.size();
     Vec2 centroid(0, 0);
     for (const Vec2& p : polygon) {
@@ -362,7 +338,7 @@ TEST(PolygonCheck, PropertyAVertexPushedInsideItsNeighboursChordIsNonConvex) {
 TEST(PolygonCheck, PropertyRepeatingAVertexIsADuplicate) {
   Rng rng(0x5eed0007);
   for (int trial = 0; trial < 300; ++trial) {
-    std::vector<Vec2> polygon = random_convex_polygon(rng, 3 + rng.index(10));
+    std::vector<Vec2> polygon = rng.convex_polygon(3 + rng.index(10));
     const std::size_t i = rng.index(polygon.size());
     polygon.insert(polygon.begin() + static_cast<std::ptrdiff_t>(i), polygon[i]);
     EXPECT_EQ(check_convex_polygon(polygon), PolygonDefect::duplicate_vertex) << "trial " << trial;
