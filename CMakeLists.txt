@@ -29,6 +29,7 @@ include(TerracleanWarnings)
 
 add_subdirectory(cpp/geometry)
 add_subdirectory(cpp/scenario)
+add_subdirectory(cpp/planning)
 add_subdirectory(cpp/render)
 add_subdirectory(cpp/apps)
 

@@ -1,0 +1,52 @@
+#pragma once
+/// The kinematic push model of a plan (ARCHITECTURE.md, "Plan"): where the
+/// object and the robot end up after a push along a corridor.
+
+#include <optional>
+
+#include "terraclean/geometry/convex_region.hpp"
+#include "terraclean/geometry/types.hpp"
+
+namespace terraclean::planning {
+
+using geometry::Disc;
+using geometry::Vec2;
+
+/// The robot as the push model sees it.
+struct PushingRobot {
+  double body_radius = 0.0;  ///< Circumscribed radius of the footprint, rho [m].
+  double nose = 0.0;         ///< From the robot's centre to its front face, half the footprint length [m].
+};
+
+/// Final positions of one push.
+struct PushResult {
+  Vec2 object_final;  ///< Object centre once its circle is fully outside the territory [m].
+  Vec2 robot_final;   ///< Robot centre after the push, inside the territory [m].
+};
+
+/// How far [m] the object's centre must slide from `object.center` along the
+/// unit `direction` until its circle lies fully outside the convex
+/// `territory`, plus `kPushMargin`. The object starts inside.
+double exit_distance(const geometry::ConvexRegion& territory, const Disc& object, const Vec2& direction);
+
+/// The largest advance t >= 0 [m] along the unit `direction` for which a
+/// disc of `radius` centred at `from + t direction` still lies inside the
+/// territory; `from`'s disc must lie inside. Exact for circles and polygons.
+double advance_inside(const geometry::ConvexRegion& territory, const Vec2& from, const Vec2& direction, double radius);
+
+/// Extra distance [m] the object is pushed past "just outside", so that
+/// "fully outside" survives rounding in any independent check.
+inline constexpr double kPushMargin = 1e-6;
+
+/// The push from the start place `start` along `direction`:
+/// - the robot drives along the axis until its front face has carried the
+///   object's circle fully outside (`object_final`);
+/// - it then backs up along the axis, if needed, until its circumscribed
+///   circle is inside the territory again (`robot_final`), so that it can
+///   turn and drive to the next start place.
+/// nullopt when the push is not valid: the robot's centre would have to
+/// leave the territory to push the object out (a very oblique corridor).
+std::optional<PushResult> kinematic_push(const geometry::ConvexRegion& territory, const Disc& object,
+                                         const Vec2& direction, const Vec2& start, const PushingRobot& robot);
+
+}  // namespace terraclean::planning

@@ -1,0 +1,55 @@
+#include "terraclean/planning/corridor.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace terraclean::planning {
+
+geometry::OrientedRect Corridor::rectangle() const { return geometry::OrientedRect::from_axis(origin, end(), width); }
+
+double corridor_width(double object_radius, double maneuver_radius) {
+  return std::max(2.0 * object_radius, 2.0 * maneuver_radius);
+}
+
+std::optional<Corridor> corridor_along(const geometry::ConvexRegion& territory, const Disc& object, double heading,
+                                       double maneuver_radius) {
+  if (!territory.contains(object.center)) {
+    return std::nullopt;
+  }
+  Corridor corridor;
+  corridor.origin = object.center;
+  corridor.heading = wrap_angle(heading);
+  corridor.direction = geometry::unit_vector(corridor.heading);
+  const auto exit = territory.ray_exit(object.center, corridor.direction);
+  corridor.length = exit ? exit->distance : 0.0;
+  corridor.width = corridor_width(object.radius, maneuver_radius);
+  return corridor;
+}
+
+double minimal_corridor_heading(const geometry::ConvexRegion& territory, const Vec2& center) {
+  Vec2 towards = territory.nearest_boundary_point(center) - center;
+  if (towards.norm() <= 1e-12 * (1.0 + territory.extent())) {
+    // On the boundary every outward heading has length 0. Take the outward
+    // normal there: the nearest boundary direction seen from a point just
+    // inside.
+    const Vec2 inside = center + (territory.center() - center) * 1e-6;
+    towards = territory.nearest_boundary_point(inside) - inside;
+  }
+  return std::atan2(towards.y(), towards.x());
+}
+
+Vec2 start_place(const Disc& object, const Vec2& direction, double maneuver_radius) {
+  return object.center - direction * (object.radius + maneuver_radius);
+}
+
+double wrap_angle(double angle) {
+  constexpr double kTwoPi = 2.0 * std::numbers::pi;
+  double wrapped = std::remainder(angle, kTwoPi);  // in [-pi, pi]
+  if (wrapped <= -std::numbers::pi) {
+    wrapped += kTwoPi;
+  }
+  return wrapped;
+}
+
+}  // namespace terraclean::planning
