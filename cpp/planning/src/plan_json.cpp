@@ -1,0 +1,462 @@
+// The plan file format `terraclean-plan` version 1 (ARCHITECTURE.md, "Plan").
+//
+// Writing gives every field in the documented order, in the project's JSON
+// layout, whose numbers are the shortest text that reads back to the same
+// double: plan_from_json(plan_to_json(p)) gives p back bit for bit.
+//
+// Reading mirrors the scenario reader: it walks the whole document, collects
+// every problem with the JSON pointer of the value at fault, and throws them
+// together as one scenario::ScenarioError. Every key is required except
+// "stats", whose counters each default to zero; unknown keys are errors.
+
+#include "terraclean/planning/plan_json.hpp"
+
+#include <cmath>
+#include <initializer_list>
+#include <optional>
+#include <stdexcept>
+#include <utility>
+#include <vector>
+
+#include "terraclean/scenario/file_io.hpp"
+#include "terraclean/scenario/json_layout.hpp"
+#include "terraclean/scenario/problem.hpp"
+
+namespace terraclean::planning {
+namespace {
+
+using Json = nlohmann::ordered_json;
+using scenario::Problem;
+using scenario::ScenarioError;
+
+// ---------------------------------------------------------------- writing --
+
+/// Checks that a number is finite before it is written: JSON has no words for
+/// NaN or infinities (nlohmann would write null), so such a plan is a bug in
+/// its maker, reported as std::domain_error naming the field.
+double finite(double value, const std::string& path) {
+  if (!std::isfinite(value)) {
+    throw std::domain_error("plan_to_json: " + path + ": must be a finite number, got " +
+                            (std::isnan(value) ? std::string("NaN") : value > 0 ? "Infinity" : "-Infinity"));
+  }
+  return value;
+}
+
+Json point_json(const Vec2& p, const std::string& path) {
+  return Json::array({finite(p.x(), path + "/0"), finite(p.y(), path + "/1")});
+}
+
+Json push_json(const Push& push, const std::string& path) {
+  Json route = Json::array();
+  for (std::size_t i = 0; i < push.path.size(); ++i) {
+    route.push_back(point_json(push.path[i], path + "/path/" + std::to_string(i)));
+  }
+  return {{"object", push.object},
+          {"direction", finite(push.direction, path + "/direction")},
+          {"rotation", finite(push.rotation, path + "/rotation")},
+          {"start", point_json(push.start, path + "/start")},
+          {"corridor",
+           {{"length", finite(push.corridor_length, path + "/corridor/length")},
+            {"width", finite(push.corridor_width, path + "/corridor/width")}}},
+          {"path", std::move(route)},
+          {"object_final", point_json(push.object_final, path + "/object_final")},
+          {"robot_final", point_json(push.robot_final, path + "/robot_final")}};
+}
+
+// ---------------------------------------------------------------- reading --
+
+/// The longest value text quoted in a problem [characters].
+constexpr std::size_t kValueTextLimit = 60;
+/// Deeper documents are refused while parsing: a plan needs 5 levels, and
+/// walking a very deep value would exhaust the stack.
+constexpr int kMaxNesting = 64;
+
+/// Appends `value` on one line to `out`, stopping once `out` is longer than
+/// kValueTextLimit (so the recursion is as shallow as the text is short).
+/// Unlike nlohmann's dump, NaN and infinities are spelled out.
+void append_value_text(const Json& value, std::string& out) {
+  if (out.size() > kValueTextLimit) return;
+  if (value.is_number_float() && !std::isfinite(value.get<double>())) {
+    const double number = value.get<double>();
+    out += std::isnan(number) ? "NaN" : number > 0 ? "Infinity" : "-Infinity";
+  } else if (value.is_array()) {
+    out += '[';
+    bool first = true;
+    for (const Json& item : value) {
+      if (!first) out += ", ";
+      first = false;
+      append_value_text(item, out);
+      if (out.size() > kValueTextLimit) return;
+    }
+    out += ']';
+  } else if (value.is_object()) {
+    out += '{';
+    bool first = true;
+    for (const auto& [key, item] : value.items()) {
+      if (!first) out += ", ";
+      first = false;
+      out += Json(key).dump(-1, ' ', false, Json::error_handler_t::replace) + ": ";
+      append_value_text(item, out);
+      if (out.size() > kValueTextLimit) return;
+    }
+    out += '}';
+  } else {
+    out += value.dump(-1, ' ', false, Json::error_handler_t::replace);  // bad UTF-8 becomes U+FFFD
+  }
+}
+
+/// A JSON value as quoted in a problem: one line, cut to about 60 characters.
+std::string value_text(const Json& value) {
+  std::string text;
+  append_value_text(value, text);
+  if (text.size() > kValueTextLimit) {
+    std::size_t cut = kValueTextLimit - 3;
+    while (cut > 0 && (static_cast<unsigned char>(text[cut]) & 0xC0U) == 0x80U) {
+      --cut;  // do not split a UTF-8 sequence
+    }
+    text = text.substr(0, cut) + "...";
+  }
+  return text;
+}
+
+/// JSON pointer escaping of one key (RFC 6901).
+std::string pointer_key(std::string_view key) {
+  std::string escaped;
+  for (const char c : key) {
+    if (c == '~') {
+      escaped += "~0";
+    } else if (c == '/') {
+      escaped += "~1";
+    } else {
+      escaped += c;
+    }
+  }
+  return escaped;
+}
+
+/// The quoted names of an enum's values, e.g. "\"cleared\", \"impossible\"".
+template <typename Enum>
+std::string quoted_names(std::initializer_list<Enum> values) {
+  std::string names;
+  for (const Enum value : values) {
+    names += (names.empty() ? "\"" : ", \"") + std::string(to_string(value)) + "\"";
+  }
+  return names;
+}
+
+/// Walks a plan document, filling a Plan and collecting problems. Each
+/// reading function leaves its output unchanged when the value is at fault.
+class Reader {
+ public:
+  std::vector<Problem> problems;
+
+  void fail(std::string path, std::string rule, std::string value) {
+    problems.push_back({std::move(path), std::move(rule), std::move(value)});
+  }
+
+  /// Checks `value` is an object whose keys are all in `known`.
+  bool object(const Json& value, const std::string& path, std::initializer_list<std::string_view> known) {
+    if (!value.is_object()) {
+      fail(path, "must be an object", value_text(value));
+      return false;
+    }
+    for (const auto& [key, item] : value.items()) {
+      bool found = false;
+      for (const std::string_view name : known) found = found || key == name;
+      if (!found) fail(path + "/" + pointer_key(key), "unknown key", value_text(item));
+    }
+    return true;
+  }
+
+  /// The member `key` of the object `parent`, or nullptr; a problem if
+  /// `required` and missing.
+  const Json* member(const Json& parent, const std::string& path, std::string_view key, bool required = true) {
+    const auto it = parent.find(key);
+    if (it != parent.end()) return &*it;
+    if (required) fail(path + "/" + std::string(key), "is required", "nothing");
+    return nullptr;
+  }
+
+  void number(const Json& value, const std::string& path, double& out) {
+    if (!value.is_number() || !std::isfinite(value.get<double>())) {
+      fail(path, "must be a finite number", value_text(value));
+      return;
+    }
+    out = value.get<double>();
+  }
+
+  void count(const Json& value, const std::string& path, std::size_t& out) {
+    if (!value.is_number_unsigned()) {
+      fail(path, "must be a non-negative integer", value_text(value));
+      return;
+    }
+    out = value.get<std::size_t>();
+  }
+
+  void length(const Json& value, const std::string& path, double& out) {
+    double read = 0.0;
+    const std::size_t before = problems.size();
+    number(value, path, read);
+    if (problems.size() != before) return;
+    if (read < 0.0) {
+      fail(path, "must be >= 0 (metres)", value_text(value));
+      return;
+    }
+    out = read;
+  }
+
+  void point(const Json& value, const std::string& path, Vec2& out) {
+    bool ok = value.is_array() && value.size() == 2;
+    for (std::size_t i = 0; ok && i < 2; ++i) {
+      ok = value[i].is_number() && std::isfinite(value[i].get<double>());
+    }
+    if (!ok) {
+      fail(path, "must be [x, y] of finite numbers", value_text(value));
+      return;
+    }
+    out = {value[0].get<double>(), value[1].get<double>()};
+  }
+
+  void text(const Json& value, const std::string& path, std::string& out) {
+    if (!value.is_string()) {
+      fail(path, "must be a string", value_text(value));
+      return;
+    }
+    out = value.get<std::string>();
+  }
+
+  /// An enum value by its file name, e.g. "cleared".
+  template <typename Enum>
+  void name(const Json& value, const std::string& path, std::optional<Enum> (*from_string)(std::string_view),
+            std::initializer_list<Enum> all, Enum& out) {
+    const std::optional<Enum> read =
+        value.is_string() ? from_string(value.get_ref<const std::string&>()) : std::nullopt;
+    if (!read) {
+      fail(path, "must be one of " + quoted_names(all), value_text(value));
+      return;
+    }
+    out = *read;
+  }
+
+  void header(const Json& document) {
+    if (const Json* format = member(document, "", "format")) {
+      if (!format->is_string() || format->get_ref<const std::string&>() != kPlanFormat) {
+        fail("/format", "must be \"" + std::string(kPlanFormat) + "\"", value_text(*format));
+      }
+    }
+    if (const Json* version = member(document, "", "version")) {
+      if (!version->is_number() || version->get<double>() != kPlanVersion) {
+        fail("/version", "must be " + std::to_string(kPlanVersion), value_text(*version));
+      }
+    }
+  }
+
+  Push push(const Json& value, const std::string& path) {
+    Push push;
+    if (!object(value, path,
+                {"object", "direction", "rotation", "start", "corridor", "path", "object_final", "robot_final"})) {
+      return push;
+    }
+    if (const Json* id = member(value, path, "object")) text(*id, path + "/object", push.object);
+    if (const Json* direction = member(value, path, "direction")) number(*direction, path + "/direction", push.direction);
+    if (const Json* rotation = member(value, path, "rotation")) number(*rotation, path + "/rotation", push.rotation);
+    if (const Json* start = member(value, path, "start")) point(*start, path + "/start", push.start);
+    if (const Json* corridor = member(value, path, "corridor")) {
+      const std::string at = path + "/corridor";
+      if (object(*corridor, at, {"length", "width"})) {
+        if (const Json* l = member(*corridor, at, "length")) length(*l, at + "/length", push.corridor_length);
+        if (const Json* w = member(*corridor, at, "width")) length(*w, at + "/width", push.corridor_width);
+      }
+    }
+    if (const Json* route = member(value, path, "path")) {
+      if (!route->is_array()) {
+        fail(path + "/path", "must be an array of [x, y] points", value_text(*route));
+      } else {
+        push.path.assign(route->size(), Vec2(0.0, 0.0));
+        for (std::size_t i = 0; i < route->size(); ++i) {
+          point((*route)[i], path + "/path/" + std::to_string(i), push.path[i]);
+        }
+      }
+    }
+    if (const Json* final = member(value, path, "object_final")) {
+      point(*final, path + "/object_final", push.object_final);
+    }
+    if (const Json* final = member(value, path, "robot_final")) point(*final, path + "/robot_final", push.robot_final);
+    return push;
+  }
+
+  void pushes(const Json& document, std::vector<Push>& out) {
+    const Json* value = member(document, "", "pushes");
+    if (value == nullptr) return;
+    if (!value->is_array()) {
+      fail("/pushes", "must be an array of pushes", value_text(*value));
+      return;
+    }
+    for (std::size_t i = 0; i < value->size(); ++i) {
+      out.push_back(push((*value)[i], "/pushes/" + std::to_string(i)));
+    }
+  }
+
+  void remaining(const Json& document, std::vector<Remaining>& out) {
+    const Json* value = member(document, "", "remaining");
+    if (value == nullptr) return;
+    if (!value->is_array()) {
+      fail("/remaining", "must be an array of {\"object\", \"reason\"}", value_text(*value));
+      return;
+    }
+    for (std::size_t i = 0; i < value->size(); ++i) {
+      const std::string path = "/remaining/" + std::to_string(i);
+      const Json& item = (*value)[i];
+      Remaining entry;
+      if (object(item, path, {"object", "reason"})) {
+        if (const Json* id = member(item, path, "object")) text(*id, path + "/object", entry.object);
+        if (const Json* reason = member(item, path, "reason")) {
+          name(*reason, path + "/reason", &failure_reason_from_string,
+               {FailureReason::no_clear_corridor, FailureReason::start_outside, FailureReason::start_blocked,
+                FailureReason::no_path, FailureReason::not_examined},
+               entry.reason);
+        }
+      }
+      out.push_back(std::move(entry));
+    }
+  }
+
+  void stats(const Json& document, PlanStats& out) {
+    const Json* value = member(document, "", "stats", /*required=*/false);
+    if (value == nullptr || !object(*value, "/stats", {"planning_ms", "astar_expansions", "decisions", "candidates"})) {
+      return;
+    }
+    if (const Json* ms = member(*value, "/stats", "planning_ms", false)) number(*ms, "/stats/planning_ms", out.planning_ms);
+    if (const Json* n = member(*value, "/stats", "astar_expansions", false)) {
+      count(*n, "/stats/astar_expansions", out.astar_expansions);
+    }
+    if (const Json* n = member(*value, "/stats", "decisions", false)) count(*n, "/stats/decisions", out.decisions);
+    if (const Json* n = member(*value, "/stats", "candidates", false)) count(*n, "/stats/candidates", out.candidates);
+  }
+};
+
+/// 1-based line and column of the 1-based byte offset `byte` (as nlohmann counts).
+std::pair<std::size_t, std::size_t> line_and_column(std::string_view text, std::size_t byte) {
+  std::size_t line = 1;
+  std::size_t column = 1;
+  const std::size_t end = std::min(text.size(), byte > 0 ? byte - 1 : 0);
+  for (std::size_t i = 0; i < end; ++i) {
+    if (text[i] == '\n') {
+      ++line;
+      column = 1;
+    } else {
+      ++column;
+    }
+  }
+  return {line, column};
+}
+
+std::string position_text(std::string_view text, std::size_t byte) {
+  const auto [line, column] = line_and_column(text, byte);
+  return "line " + std::to_string(line) + ", column " + std::to_string(column);
+}
+
+/// nlohmann's error text without its "[json.exception.KIND.N] " tag and, for
+/// parse errors, without its own "parse error at line L, column C: ".
+std::string parse_error_reason(const std::string& what) {
+  std::string reason = what;
+  if (const std::size_t tag_end = reason.find("] "); reason.starts_with("[json.exception") && tag_end != std::string::npos) {
+    reason = reason.substr(tag_end + 2);
+  }
+  if (reason.starts_with("parse error")) {
+    if (const std::size_t colon = reason.find(": "); colon != std::string::npos) reason = reason.substr(colon + 2);
+  }
+  return reason;
+}
+
+struct TooDeep {};
+
+}  // namespace
+
+Json plan_to_json(const Plan& plan) {
+  Json pushes = Json::array();
+  for (std::size_t i = 0; i < plan.pushes.size(); ++i) {
+    pushes.push_back(push_json(plan.pushes[i], "/pushes/" + std::to_string(i)));
+  }
+  Json remaining = Json::array();
+  for (const Remaining& entry : plan.remaining) {
+    remaining.push_back({{"object", entry.object}, {"reason", to_string(entry.reason)}});
+  }
+  return {{"format", kPlanFormat},
+          {"version", kPlanVersion},
+          {"algorithm", to_string(plan.algorithm)},
+          {"outcome", to_string(plan.outcome)},
+          {"pushes", std::move(pushes)},
+          {"remaining", std::move(remaining)},
+          {"stats",
+           {{"planning_ms", finite(plan.stats.planning_ms, "/stats/planning_ms")},
+            {"astar_expansions", plan.stats.astar_expansions},
+            {"decisions", plan.stats.decisions},
+            {"candidates", plan.stats.candidates}}}};
+}
+
+std::string dump_plan(const Plan& plan) { return scenario::layout_json(plan_to_json(plan)); }
+
+Plan plan_from_json(const Json& document, const std::string& source) {
+  if (!document.is_object()) {
+    throw ScenarioError(source, {{"", "a plan must be a JSON object", value_text(document)}});
+  }
+  Reader reader;
+  Plan plan;
+  reader.object(document, "", {"format", "version", "algorithm", "outcome", "pushes", "remaining", "stats"});
+  reader.header(document);
+  if (const Json* algorithm = reader.member(document, "", "algorithm")) {
+    reader.name(*algorithm, "/algorithm", &algorithm_from_string,
+                {Algorithm::primitive, Algorithm::minimal, Algorithm::single_object}, plan.algorithm);
+  }
+  if (const Json* outcome = reader.member(document, "", "outcome")) {
+    reader.name(*outcome, "/outcome", &outcome_from_string,
+                {Outcome::cleared, Outcome::impossible, Outcome::cancelled}, plan.outcome);
+  }
+  reader.pushes(document, plan.pushes);
+  reader.remaining(document, plan.remaining);
+  reader.stats(document, plan.stats);
+  if (!reader.problems.empty()) throw ScenarioError(source, std::move(reader.problems));
+  return plan;
+}
+
+Plan parse_plan(std::string_view text, const std::string& source) {
+  Json document;
+  const Json::parser_callback_t limit_depth = [](int depth, Json::parse_event_t, Json&) {
+    if (depth > kMaxNesting) throw TooDeep{};
+    return true;
+  };
+  try {
+    document = Json::parse(text.begin(), text.end(), limit_depth);
+  } catch (const TooDeep&) {
+    throw ScenarioError(source,
+                        {{"", "malformed JSON: nested deeper than " + std::to_string(kMaxNesting) + " levels", ""}});
+  } catch (const Json::parse_error& error) {
+    throw ScenarioError(source,
+                        {{position_text(text, error.byte), "malformed JSON: " + parse_error_reason(error.what()), ""}});
+  } catch (const Json::out_of_range& error) {
+    // A number beyond the range of a double, e.g. 1e999: nlohmann names the
+    // token between quotes but not its place, so find the token in the text.
+    const std::string what = error.what();
+    const std::size_t open = what.find('\'');
+    const std::size_t close = what.rfind('\'');
+    std::string where;
+    if (open != std::string::npos && close > open) {
+      const std::size_t at = text.find(std::string_view(what).substr(open + 1, close - open - 1));
+      if (at != std::string_view::npos) where = position_text(text, at + 1);
+    }
+    throw ScenarioError(
+        source, {{where, "malformed JSON: " + parse_error_reason(what) + " (a number must be a finite double)", ""}});
+  } catch (const Json::exception& error) {
+    throw ScenarioError(source, {{"", "malformed JSON: " + parse_error_reason(error.what()), ""}});
+  }
+  return plan_from_json(document, source);
+}
+
+Plan load_plan(const std::string& path) { return parse_plan(scenario::read_file(path), path); }
+
+void save_plan(const Plan& plan, const std::string& path) {
+  scenario::write_file_atomically(path, dump_plan(plan));
+}
+
+}  // namespace terraclean::planning
