@@ -1,0 +1,765 @@
+// An independent checker of "terraclean-plan" files; see plan_checker.hpp.
+// Deliberately shares no code with the project's libraries.
+
+#include "support/plan_checker.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <cstdio>
+#include <limits>
+#include <optional>
+#include <set>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace terraclean::test {
+namespace {
+
+using Json = nlohmann::json;
+using Messages = std::vector<std::string>;
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
+// Tolerances of the plan contract (ARCHITECTURE.md, "Plan").
+constexpr double kContactTolerance = 1e-9;  ///< Overlap allowed between bodies, and with the boundary [m].
+constexpr double kWidthTolerance = 1e-9;    ///< Corridor width [m].
+constexpr double kLengthTolerance = 1e-6;   ///< Corridor length, minimal-corridor distance [m].
+constexpr double kAngleTolerance = 1e-6;    ///< Rotation [rad].
+constexpr double kAxisTolerance = 1e-6;     ///< Distance of a final position from the corridor axis [m].
+constexpr double kStartTolerance = 1e-3;    ///< Start place against c - u (r + R_MR) [m].
+constexpr double kEndpointTolerance = 1e-9; ///< Path ends against robot position and start [m].
+/// Two boundary distances closer than this count as a tie: the nearest
+/// boundary point, and so the minimal heading, is then not unique [m].
+constexpr double kTieTolerance = 1e-6;
+
+// ---------------------------------------------------------------- geometry
+
+/// A point or vector of the plane [m].
+struct Point {
+  double x = 0.0;
+  double y = 0.0;
+};
+
+Point operator+(Point a, Point b) { return {a.x + b.x, a.y + b.y}; }
+Point operator-(Point a, Point b) { return {a.x - b.x, a.y - b.y}; }
+Point operator*(double s, Point a) { return {s * a.x, s * a.y}; }
+double dot(Point a, Point b) { return a.x * b.x + a.y * b.y; }
+double norm(Point a) { return std::hypot(a.x, a.y); }
+double distance(Point a, Point b) { return norm(a - b); }
+
+/// The unit vector of heading `angle` [rad].
+Point heading_vector(double angle) { return {std::cos(angle), std::sin(angle)}; }
+
+/// `u` turned a quarter turn counter-clockwise.
+Point left_normal(Point u) { return {-u.y, u.x}; }
+
+/// `angle` wrapped to [-pi, pi] [rad].
+double wrap_angle(double angle) { return std::remainder(angle, 2.0 * kPi); }
+
+/// Distance from `p` to the segment from `a` to `b` [m].
+double distance_to_segment(Point p, Point a, Point b) {
+  const Point ab = b - a;
+  const double length_squared = dot(ab, ab);
+  if (length_squared == 0.0) {
+    return distance(p, a);
+  }
+  const double t = std::clamp(dot(p - a, ab) / length_squared, 0.0, 1.0);
+  return distance(p, a + t * ab);
+}
+
+/// Distance from `p` to the rectangle that runs `length` from `origin` along
+/// the unit vector `u`, `half_width` to each side of its axis; 0 inside [m].
+double distance_to_corridor(Point p, Point origin, Point u, double length, double half_width) {
+  const Point d = p - origin;
+  const double along = dot(d, u);
+  const double across = std::abs(dot(d, left_normal(u)));
+  const double beyond_ends = std::max({0.0, -along, along - length});
+  const double beyond_sides = std::max(0.0, across - half_width);
+  return std::hypot(beyond_ends, beyond_sides);
+}
+
+/// One edge of a counter-clockwise convex polygon, with its outward unit normal.
+struct Edge {
+  Point from;
+  Point to;
+  Point outward;
+};
+
+/// The territory A: a disc or a convex polygon.
+class Territory {
+ public:
+  static Territory circle(Point center, double radius) {
+    Territory territory;
+    territory.is_circle_ = true;
+    territory.center_ = center;
+    territory.radius_ = radius;
+    return territory;
+  }
+
+  /// `vertices` in either orientation; they are put counter-clockwise.
+  /// Zero-length edges are dropped. Requires a non-degenerate convex polygon.
+  static Territory polygon(std::vector<Point> vertices) {
+    if (signed_area(vertices) < 0.0) {
+      std::reverse(vertices.begin(), vertices.end());
+    }
+    Territory territory;
+    for (std::size_t i = 0; i < vertices.size(); ++i) {
+      const Point from = vertices[i];
+      const Point to = vertices[(i + 1) % vertices.size()];
+      const double length = distance(from, to);
+      if (length > 0.0) {
+        const Point along = (1.0 / length) * (to - from);
+        territory.edges_.push_back({from, to, {along.y, -along.x}});
+      }
+    }
+    return territory;
+  }
+
+  /// Signed area of the polygon: positive for counter-clockwise vertices [m^2].
+  static double signed_area(const std::vector<Point>& vertices) {
+    double twice_area = 0.0;
+    for (std::size_t i = 0; i < vertices.size(); ++i) {
+      const Point a = vertices[i];
+      const Point b = vertices[(i + 1) % vertices.size()];
+      twice_area += a.x * b.y - b.x * a.y;
+    }
+    return 0.5 * twice_area;
+  }
+
+  /// Negative inside (minus the distance to the boundary), positive outside
+  /// (the distance to the territory) [m].
+  double signed_distance(Point p) const {
+    if (is_circle_) {
+      return distance(p, center_) - radius_;
+    }
+    double deepest = -kInfinity;
+    for (const Edge& edge : edges_) {
+      deepest = std::max(deepest, dot(edge.outward, p - edge.from));
+    }
+    if (deepest <= 0.0) {
+      return deepest;
+    }
+    double nearest = kInfinity;
+    for (const Edge& edge : edges_) {
+      nearest = std::min(nearest, distance_to_segment(p, edge.from, edge.to));
+    }
+    return nearest;
+  }
+
+  /// Distance from `origin`, inside, along the unit vector `u` to where the
+  /// ray leaves the territory [m].
+  double exit_distance(Point origin, Point u) const {
+    if (is_circle_) {
+      const Point d = origin - center_;
+      const double half_b = dot(u, d);
+      const double c = dot(d, d) - radius_ * radius_;
+      return -half_b + std::sqrt(std::max(0.0, half_b * half_b - c));
+    }
+    double exit = kInfinity;
+    for (const Edge& edge : edges_) {
+      const double approach = dot(edge.outward, u);
+      if (approach > 0.0) {
+        exit = std::min(exit, std::max(0.0, dot(edge.outward, edge.from - origin)) / approach);
+      }
+    }
+    return exit;
+  }
+
+  /// The heading from `p`, inside, to its nearest boundary point [rad], or
+  /// nothing when that point is not unique (within kTieTolerance).
+  std::optional<double> nearest_boundary_heading(Point p) const {
+    if (is_circle_) {
+      const Point d = p - center_;
+      if (norm(d) <= kTieTolerance) {
+        return std::nullopt;
+      }
+      return std::atan2(d.y, d.x);
+    }
+    const double deepest = signed_distance(p);
+    std::optional<double> heading;
+    int nearest_edges = 0;
+    for (const Edge& edge : edges_) {
+      if (dot(edge.outward, p - edge.from) >= deepest - kTieTolerance) {
+        ++nearest_edges;
+        heading = std::atan2(edge.outward.y, edge.outward.x);
+      }
+    }
+    if (nearest_edges != 1) {
+      return std::nullopt;
+    }
+    return heading;
+  }
+
+ private:
+  bool is_circle_ = false;
+  Point center_;
+  double radius_ = 0.0;
+  std::vector<Edge> edges_;
+};
+
+// ---------------------------------------------------------------- messages
+
+/// `value` as a short decimal, e.g. "-0.0031".
+std::string number_text(double value) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.6g", value);
+  return buffer;
+}
+
+/// `p` as "(x, y)".
+std::string point_text(Point p) { return "(" + number_text(p.x) + ", " + number_text(p.y) + ")"; }
+
+// ---------------------------------------------------------------- reading JSON
+
+/// The member `key` of `object`, or nullptr when `object` is no JSON object
+/// or lacks it.
+const Json* member(const Json& object, const char* key) {
+  if (!object.is_object()) {
+    return nullptr;
+  }
+  const auto found = object.find(key);
+  return found == object.end() ? nullptr : &*found;
+}
+
+/// A finite number at `value`, or a message naming `what` (e.g. "push 0 (can1): direction").
+std::optional<double> read_number(const Json* value, const std::string& what, Messages& out) {
+  if (value == nullptr) {
+    out.push_back(what + " is missing");
+    return std::nullopt;
+  }
+  if (!value->is_number()) {
+    out.push_back(what + " is not a number");
+    return std::nullopt;
+  }
+  const double number = value->get<double>();
+  if (!std::isfinite(number)) {
+    out.push_back(what + " is not finite");
+    return std::nullopt;
+  }
+  return number;
+}
+
+/// A string at `value`, or a message naming `what`.
+std::optional<std::string> read_string(const Json* value, const std::string& what, Messages& out) {
+  if (value == nullptr) {
+    out.push_back(what + " is missing");
+    return std::nullopt;
+  }
+  if (!value->is_string()) {
+    out.push_back(what + " is not a string");
+    return std::nullopt;
+  }
+  return value->get<std::string>();
+}
+
+/// The first `count` finite numbers of an array at `value` (it may hold more,
+/// as a pose does), or a message naming `what`.
+std::optional<std::vector<double>> read_numbers(const Json* value, std::size_t count, const std::string& what,
+                                                Messages& out) {
+  if (value == nullptr) {
+    out.push_back(what + " is missing");
+    return std::nullopt;
+  }
+  if (!value->is_array() || value->size() < count) {
+    out.push_back(what + " is not an array of " + std::to_string(count) + " numbers");
+    return std::nullopt;
+  }
+  std::vector<double> numbers;
+  for (std::size_t i = 0; i < count; ++i) {
+    const auto number = read_number(&(*value)[i], what + "[" + std::to_string(i) + "]", out);
+    if (!number) {
+      return std::nullopt;
+    }
+    numbers.push_back(*number);
+  }
+  return numbers;
+}
+
+/// A point [x, y] at `value`, or a message naming `what`.
+std::optional<Point> read_point(const Json* value, const std::string& what, Messages& out) {
+  const auto numbers = read_numbers(value, 2, what, out);
+  if (!numbers) {
+    return std::nullopt;
+  }
+  return Point{(*numbers)[0], (*numbers)[1]};
+}
+
+/// Reports every non-finite number under `value`, which is at `where`.
+void check_all_finite(const Json& value, const std::string& where, Messages& out) {
+  if (value.is_number_float() && !std::isfinite(value.get<double>())) {
+    out.push_back(where + " is not finite");
+  } else if (value.is_object()) {
+    for (const auto& [key, item] : value.items()) {
+      check_all_finite(item, where + "/" + key, out);
+    }
+  } else if (value.is_array()) {
+    for (std::size_t i = 0; i < value.size(); ++i) {
+      check_all_finite(value[i], where + "/" + std::to_string(i), out);
+    }
+  }
+}
+
+// ---------------------------------------------------------------- the scenario
+
+/// An object as the model sees it: its circumscribed circle.
+struct Object {
+  std::string id;
+  Point position;       ///< Centre [m].
+  double radius = 0.0;  ///< Circumscribed radius r [m].
+};
+
+/// The scenario, reduced to what the plan contract needs.
+struct Scenario {
+  Territory territory;
+  Point robot_position;                ///< From robot.pose [m].
+  double maneuver_radius = 0.0;        ///< R_MR [m].
+  double robot_circumradius = 0.0;     ///< rho = hypot(L, W) / 2 of the footprint [m].
+  std::vector<Object> objects;         ///< In file order.
+};
+
+std::optional<Territory> read_territory(const Json& scenario, Messages& out) {
+  const Json* territory = member(scenario, "territory");
+  if (const Json* circle = territory ? member(*territory, "circle") : nullptr) {
+    const auto center = read_point(member(*circle, "center"), "scenario: territory.circle.center", out);
+    const auto radius = read_number(member(*circle, "radius"), "scenario: territory.circle.radius", out);
+    if (!center || !radius) {
+      return std::nullopt;
+    }
+    return Territory::circle(*center, *radius);
+  }
+  const Json* polygon = territory ? member(*territory, "polygon") : nullptr;
+  if (polygon == nullptr || !polygon->is_array()) {
+    out.push_back("scenario: territory is neither a circle nor a polygon");
+    return std::nullopt;
+  }
+  std::vector<Point> vertices;
+  for (std::size_t i = 0; i < polygon->size(); ++i) {
+    const auto vertex = read_point(&(*polygon)[i], "scenario: territory.polygon[" + std::to_string(i) + "]", out);
+    if (!vertex) {
+      return std::nullopt;
+    }
+    vertices.push_back(*vertex);
+  }
+  if (vertices.size() < 3 || Territory::signed_area(vertices) == 0.0) {
+    out.push_back("scenario: territory polygon is degenerate");
+    return std::nullopt;
+  }
+  return Territory::polygon(std::move(vertices));
+}
+
+std::optional<Scenario> read_scenario(const Json& json, Messages& out) {
+  const std::size_t errors_before = out.size();
+  const auto format = read_string(member(json, "format"), "scenario: format", out);
+  if (format && *format != "terraclean-scenario") {
+    out.push_back("scenario: format is '" + *format + "', expected 'terraclean-scenario'");
+  }
+  const auto territory = read_territory(json, out);
+  const Json* robot = member(json, "robot");
+  const auto pose = read_numbers(robot ? member(*robot, "pose") : nullptr, 3, "scenario: robot.pose", out);
+  const auto maneuver_radius =
+      read_number(robot ? member(*robot, "maneuver_radius") : nullptr, "scenario: robot.maneuver_radius", out);
+  const Json* footprint = robot ? member(*robot, "footprint") : nullptr;
+  const auto length = read_number(footprint ? member(*footprint, "length") : nullptr,
+                                  "scenario: robot.footprint.length", out);
+  const auto width = read_number(footprint ? member(*footprint, "width") : nullptr,
+                                 "scenario: robot.footprint.width", out);
+
+  std::vector<Object> objects;
+  const Json* list = member(json, "objects");
+  if (list == nullptr || !list->is_array()) {
+    out.push_back("scenario: objects is not an array");
+  } else {
+    std::set<std::string> ids;
+    for (std::size_t i = 0; i < list->size(); ++i) {
+      const Json& item = (*list)[i];
+      const std::string where = "scenario: objects[" + std::to_string(i) + "]";
+      const auto id = read_string(member(item, "id"), where + ".id", out);
+      const auto position = read_point(member(item, "position"), where + ".position", out);
+      const auto radius = read_number(member(item, "radius"), where + ".radius", out);
+      if (id && !ids.insert(*id).second) {
+        out.push_back(where + ": duplicate id '" + *id + "'");
+      }
+      if (id && position && radius) {
+        objects.push_back({*id, *position, *radius});
+      }
+    }
+  }
+  if (out.size() != errors_before) {
+    return std::nullopt;
+  }
+  return Scenario{*territory, Point{(*pose)[0], (*pose)[1]}, *maneuver_radius,
+                  0.5 * std::hypot(*length, *width), std::move(objects)};
+}
+
+// ---------------------------------------------------------------- the plan
+
+/// One entry of `pushes`, read and checked for shape.
+struct PushRecord {
+  double direction = 0.0;  ///< Heading of u [rad].
+  double rotation = 0.0;   ///< Signed angle from the minimal corridor [rad].
+  Point start;             ///< Start place S [m].
+  double corridor_length = 0.0;  ///< [m]
+  double corridor_width = 0.0;   ///< [m]
+  std::vector<Point> path;       ///< Robot path to S [m].
+  Point object_final;            ///< [m]
+  Point robot_final;             ///< [m]
+};
+
+std::optional<std::vector<Point>> read_path(const Json* value, const std::string& what, Messages& out) {
+  if (value == nullptr) {
+    out.push_back(what + " is missing");
+    return std::nullopt;
+  }
+  if (!value->is_array()) {
+    out.push_back(what + " is not an array");
+    return std::nullopt;
+  }
+  std::vector<Point> path;
+  for (std::size_t i = 0; i < value->size(); ++i) {
+    const auto point = read_point(&(*value)[i], what + "[" + std::to_string(i) + "]", out);
+    if (!point) {
+      return std::nullopt;
+    }
+    path.push_back(*point);
+  }
+  return path;
+}
+
+/// Reads every field of `push`; nothing if any is missing or malformed.
+std::optional<PushRecord> read_push(const Json& push, const std::string& prefix, Messages& out) {
+  const auto direction = read_number(member(push, "direction"), prefix + ": direction", out);
+  const auto rotation = read_number(member(push, "rotation"), prefix + ": rotation", out);
+  const auto start = read_point(member(push, "start"), prefix + ": start", out);
+  const Json* corridor = member(push, "corridor");
+  const auto length = read_number(corridor ? member(*corridor, "length") : nullptr, prefix + ": corridor.length", out);
+  const auto width = read_number(corridor ? member(*corridor, "width") : nullptr, prefix + ": corridor.width", out);
+  const auto path = read_path(member(push, "path"), prefix + ": path", out);
+  const auto object_final = read_point(member(push, "object_final"), prefix + ": object_final", out);
+  const auto robot_final = read_point(member(push, "robot_final"), prefix + ": robot_final", out);
+  if (!direction || !rotation || !start || !length || !width || !path || !object_final || !robot_final) {
+    return std::nullopt;
+  }
+  return PushRecord{*direction, *rotation, *start, *length, *width, *path, *object_final, *robot_final};
+}
+
+// ---------------------------------------------------------------- the checks of one push
+
+/// What one push is checked against: the scenario, the pushed object, and
+/// the other objects still on the territory.
+struct PushContext {
+  const Scenario& scenario;
+  const Object& object;
+  std::vector<const Object*> others;  ///< Remaining objects but the pushed one.
+  std::string prefix;                 ///< "push i (id)".
+};
+
+/// Condition 1, and the corridor's stated size.
+void check_corridor(const PushContext& context, const PushRecord& push, Messages& out) {
+  const Object& object = context.object;
+  const Point u = heading_vector(push.direction);
+  const double width = std::max(2.0 * object.radius, 2.0 * context.scenario.maneuver_radius);
+  const double length = context.scenario.territory.exit_distance(object.position, u);
+  if (std::abs(push.corridor_width - width) > kWidthTolerance) {
+    out.push_back(context.prefix + ": corridor width " + number_text(push.corridor_width) +
+                  " m, expected max(2r, 2R_MR) = " + number_text(width) + " m");
+  }
+  if (std::abs(push.corridor_length - length) > kLengthTolerance) {
+    out.push_back(context.prefix + ": corridor length " + number_text(push.corridor_length) + " m, expected " +
+                  number_text(length) + " m to the boundary");
+  }
+  for (const Object* other : context.others) {
+    const double gap =
+        distance_to_corridor(other->position, object.position, u, length, 0.5 * width) - other->radius;
+    if (gap < -kContactTolerance) {
+      out.push_back(context.prefix + ": corridor meets " + other->id + ": gap " + number_text(gap) + " m");
+    }
+  }
+}
+
+/// `rotation` against the minimal corridor.
+void check_rotation(const PushContext& context, const PushRecord& push, Messages& out) {
+  const Territory& territory = context.scenario.territory;
+  const Point c = context.object.position;
+  if (std::abs(push.rotation) > kPi + kAngleTolerance) {
+    out.push_back(context.prefix + ": rotation " + number_text(push.rotation) + " rad is outside [-pi, pi]");
+  }
+  const double minimal = -territory.signed_distance(c);
+  const double unrotated = territory.exit_distance(c, heading_vector(push.direction - push.rotation));
+  if (std::abs(unrotated - minimal) > kLengthTolerance) {
+    out.push_back(context.prefix + ": direction - rotation leads " + number_text(unrotated) +
+                  " m to the boundary, the minimal corridor " + number_text(minimal) + " m");
+    return;
+  }
+  if (const auto nearest = territory.nearest_boundary_heading(c)) {
+    const double expected = wrap_angle(push.direction - *nearest);
+    if (std::abs(wrap_angle(push.rotation - expected)) > kAngleTolerance) {
+      out.push_back(context.prefix + ": rotation " + number_text(push.rotation) + " rad, expected " +
+                    number_text(expected) + " rad from the minimal corridor");
+    }
+  }
+}
+
+/// Condition 2, and the start place's position.
+void check_start_place(const PushContext& context, const PushRecord& push, Messages& out) {
+  const Object& object = context.object;
+  const double r_mr = context.scenario.maneuver_radius;
+  const Point expected = object.position - (object.radius + r_mr) * heading_vector(push.direction);
+  const double offset = distance(push.start, expected);
+  if (offset > kStartTolerance) {
+    out.push_back(context.prefix + ": start " + point_text(push.start) + " is " + number_text(offset) +
+                  " m from c - u(r + R_MR) = " + point_text(expected));
+  }
+  const double margin = -context.scenario.territory.signed_distance(push.start) - r_mr;
+  if (margin < -kContactTolerance) {
+    out.push_back(context.prefix + ": F_MR at start leaves the territory: margin " + number_text(margin) + " m");
+  }
+  for (const Object* other : context.others) {
+    const double gap = distance(push.start, other->position) - (other->radius + r_mr);
+    if (gap < -kContactTolerance) {
+      out.push_back(context.prefix + ": F_MR at start meets " + other->id + ": gap " + number_text(gap) + " m");
+    }
+  }
+}
+
+/// Condition 3. `robot` is the robot's position before the push, if known.
+void check_path(const PushContext& context, const PushRecord& push, std::optional<Point> robot, Messages& out) {
+  const std::vector<Point>& path = push.path;
+  if (path.size() < 2) {
+    out.push_back(context.prefix + ": path has " + std::to_string(path.size()) + " points, expected at least 2");
+  }
+  if (path.empty()) {
+    return;
+  }
+  if (robot && distance(path.front(), *robot) > kEndpointTolerance) {
+    out.push_back(context.prefix + ": path starts at " + point_text(path.front()) + ", not at the robot position " +
+                  point_text(*robot));
+  }
+  if (distance(path.back(), push.start) > kEndpointTolerance) {
+    out.push_back(context.prefix + ": path ends at " + point_text(path.back()) + ", not at start " +
+                  point_text(push.start));
+  }
+  const double rho = context.scenario.robot_circumradius;
+  // The territory is convex, so a swept disc stays inside when its end discs do.
+  for (std::size_t k = 0; k < path.size(); ++k) {
+    const double margin = -context.scenario.territory.signed_distance(path[k]) - rho;
+    if (margin < -kContactTolerance) {
+      out.push_back(context.prefix + ": path point " + std::to_string(k) + " " + point_text(path[k]) +
+                    " leaves the territory: margin " + number_text(margin) + " m");
+    }
+  }
+  std::vector<const Object*> obstacles = context.others;
+  obstacles.push_back(&context.object);
+  for (std::size_t k = 0; k + 1 < path.size(); ++k) {
+    for (const Object* obstacle : obstacles) {
+      const double gap = distance_to_segment(obstacle->position, path[k], path[k + 1]) - (obstacle->radius + rho);
+      if (gap < -kContactTolerance) {
+        out.push_back(context.prefix + ": path segment " + std::to_string(k) + " meets " + obstacle->id + ": gap " +
+                      number_text(gap) + " m");
+      }
+    }
+  }
+}
+
+/// Distance of `p` from the corridor axis through `c` along `u` [m].
+double axis_offset(Point p, Point c, Point u) { return std::abs(dot(p - c, left_normal(u))); }
+
+/// The pushed object's final position.
+void check_object_final(const PushContext& context, const PushRecord& push, Messages& out) {
+  const Object& object = context.object;
+  const Point u = heading_vector(push.direction);
+  const double offset = axis_offset(push.object_final, object.position, u);
+  if (offset > kAxisTolerance) {
+    out.push_back(context.prefix + ": object_final " + point_text(push.object_final) + " is off the axis by " +
+                  number_text(offset) + " m");
+  }
+  if (dot(push.object_final - object.position, u) <= 0.0) {
+    out.push_back(context.prefix + ": object_final " + point_text(push.object_final) +
+                  " is not ahead of the object along the push");
+  }
+  const double gap = context.scenario.territory.signed_distance(push.object_final) - object.radius;
+  if (gap < -kContactTolerance) {
+    out.push_back(context.prefix + ": object_final " + point_text(push.object_final) +
+                  " is not fully outside the territory: gap " + number_text(gap) + " m");
+  }
+}
+
+/// The robot's final position.
+void check_robot_final(const PushContext& context, const PushRecord& push, Messages& out) {
+  const Point u = heading_vector(push.direction);
+  const double offset = axis_offset(push.robot_final, context.object.position, u);
+  if (offset > kAxisTolerance) {
+    out.push_back(context.prefix + ": robot_final " + point_text(push.robot_final) + " is off the axis by " +
+                  number_text(offset) + " m");
+  }
+  const double depth = context.scenario.territory.signed_distance(push.robot_final);
+  const double margin = -depth - context.scenario.robot_circumradius;
+  if (depth > kContactTolerance) {
+    out.push_back(context.prefix + ": robot_final centre " + point_text(push.robot_final) +
+                  " is outside the territory by " + number_text(depth) + " m");
+  } else if (margin < -kContactTolerance) {
+    out.push_back(context.prefix + ": robot_final " + point_text(push.robot_final) +
+                  ": robot circle leaves the territory: margin " + number_text(margin) + " m");
+  }
+}
+
+// ---------------------------------------------------------------- the replay
+
+/// The state the pushes change.
+struct Replay {
+  std::vector<Object> remaining;  ///< Objects still on the territory, in file order.
+  std::set<std::string> removed;  ///< Ids pushed out so far.
+  std::optional<Point> robot;     ///< Robot position; unknown after a malformed push.
+};
+
+const Object* find_object(const std::vector<Object>& objects, const std::string& id) {
+  const auto found = std::find_if(objects.begin(), objects.end(), [&](const Object& o) { return o.id == id; });
+  return found == objects.end() ? nullptr : &*found;
+}
+
+/// Checks pushes[index] and applies it to `replay`.
+void replay_push(const Scenario& scenario, const Json& json, std::size_t index, Replay& replay, Messages& out) {
+  std::string prefix = "push " + std::to_string(index);
+  const auto id = read_string(member(json, "object"), prefix + ": object", out);
+  if (id) {
+    prefix += " (" + *id + ")";
+  }
+  const auto push = read_push(json, prefix, out);
+  const Object* object = id ? find_object(replay.remaining, *id) : nullptr;
+  if (id && object == nullptr) {
+    out.push_back(prefix + (replay.removed.count(*id) ? ": object was already pushed out" : ": unknown object"));
+  }
+  if (push && object != nullptr) {
+    // The territory is closed: a centre on the line itself may be pushed.
+    if (scenario.territory.signed_distance(object->position) > 1e-9) {
+      out.push_back(prefix + ": object centre " + point_text(object->position) + " is not inside the territory");
+    } else {
+      PushContext context{scenario, *object, {}, prefix};
+      for (const Object& other : replay.remaining) {
+        if (&other != object) {
+          context.others.push_back(&other);
+        }
+      }
+      check_corridor(context, *push, out);
+      check_rotation(context, *push, out);
+      check_start_place(context, *push, out);
+      check_path(context, *push, replay.robot, out);
+      check_object_final(context, *push, out);
+      check_robot_final(context, *push, out);
+    }
+  }
+  if (object != nullptr) {
+    replay.removed.insert(object->id);
+    replay.remaining.erase(replay.remaining.begin() + (object - replay.remaining.data()));
+  }
+  replay.robot = push ? std::optional<Point>(push->robot_final) : std::nullopt;
+}
+
+/// One of the four conditions' reasons; a cancelled plan may also leave
+/// objects "not_examined".
+bool is_known_reason(const std::string& reason, const std::optional<std::string>& outcome) {
+  return reason == "no_clear_corridor" || reason == "start_outside" || reason == "start_blocked" ||
+         reason == "no_path" || (reason == "not_examined" && outcome == "cancelled");
+}
+
+/// `outcome` and `remaining` against the objects left after the replay.
+void check_ending(const Json& plan, const std::optional<std::string>& outcome, const Replay& replay,
+                  const Scenario& scenario, Messages& out) {
+  if (outcome == "cleared" && !replay.remaining.empty()) {
+    std::string ids;
+    for (const Object& object : replay.remaining) {
+      ids += (ids.empty() ? "" : ", ") + object.id;
+    }
+    out.push_back("plan: outcome 'cleared' but " + std::to_string(replay.remaining.size()) +
+                  " objects remain: " + ids);
+  }
+  if (outcome && *outcome != "cleared" && replay.remaining.empty()) {
+    out.push_back("plan: outcome '" + *outcome + "' but no objects remain");
+  }
+  const Json* remaining = member(plan, "remaining");
+  if (remaining == nullptr || !remaining->is_array()) {
+    out.push_back("plan: remaining is not an array");
+    return;
+  }
+  std::set<std::string> listed;
+  for (std::size_t k = 0; k < remaining->size(); ++k) {
+    const Json& entry = (*remaining)[k];
+    std::string prefix = "remaining " + std::to_string(k);
+    const auto id = read_string(member(entry, "object"), prefix + ": object", out);
+    if (id) {
+      prefix += " (" + *id + ")";
+    }
+    const auto reason = read_string(member(entry, "reason"), prefix + ": reason", out);
+    if (reason && !is_known_reason(*reason, outcome)) {
+      out.push_back(prefix + ": unknown reason '" + *reason + "'");
+    }
+    if (!id) {
+      continue;
+    }
+    if (!listed.insert(*id).second) {
+      out.push_back(prefix + ": listed twice");
+    } else if (find_object(replay.remaining, *id) == nullptr) {
+      out.push_back(prefix + (find_object(scenario.objects, *id) ? ": object was pushed out" : ": unknown object"));
+    }
+  }
+  for (const Object& object : replay.remaining) {
+    if (!listed.count(object.id)) {
+      out.push_back("plan: " + object.id + " remains on the territory but is not in remaining");
+    }
+  }
+}
+
+/// Format, version, and the names of algorithm and outcome. Returns the outcome if readable.
+std::optional<std::string> check_header(const Json& plan, Messages& out) {
+  if (!plan.is_object()) {
+    out.push_back("plan: not a JSON object");
+    return std::nullopt;
+  }
+  const auto format = read_string(member(plan, "format"), "plan: format", out);
+  if (format && *format != "terraclean-plan") {
+    out.push_back("plan: format is '" + *format + "', expected 'terraclean-plan'");
+  }
+  const Json* version = member(plan, "version");
+  if (version == nullptr || !version->is_number_integer() || version->get<long long>() != 1) {
+    out.push_back("plan: version is " + (version ? version->dump() : std::string("missing")) + ", expected 1");
+  }
+  const auto algorithm = read_string(member(plan, "algorithm"), "plan: algorithm", out);
+  if (algorithm && *algorithm != "primitive" && *algorithm != "minimal" && *algorithm != "single_object") {
+    out.push_back("plan: unknown algorithm '" + *algorithm + "'");
+  }
+  auto outcome = read_string(member(plan, "outcome"), "plan: outcome", out);
+  if (outcome && *outcome != "cleared" && *outcome != "impossible" && *outcome != "cancelled") {
+    out.push_back("plan: unknown outcome '" + *outcome + "'");
+    outcome.reset();
+  }
+  if (const Json* stats = member(plan, "stats")) {
+    check_all_finite(*stats, "plan: stats", out);
+  }
+  return outcome;
+}
+
+}  // namespace
+
+std::vector<std::string> check_plan(const nlohmann::json& scenario_json, const nlohmann::json& plan) {
+  Messages out;
+  const auto scenario = read_scenario(scenario_json, out);
+  const auto outcome = check_header(plan, out);
+  if (!scenario) {
+    return out;
+  }
+  Replay replay{scenario->objects, {}, scenario->robot_position};
+  const Json* pushes = member(plan, "pushes");
+  if (pushes == nullptr || !pushes->is_array()) {
+    out.push_back("plan: pushes is not an array");
+    return out;
+  }
+  for (std::size_t i = 0; i < pushes->size(); ++i) {
+    replay_push(*scenario, (*pushes)[i], i, replay, out);
+  }
+  check_ending(plan, outcome, replay, *scenario, out);
+  return out;
+}
+
+}  // namespace terraclean::test
