@@ -16,8 +16,14 @@ function(terraclean_add_gtest part)
   gtest_discover_tests(test_${part} DISCOVERY_TIMEOUT 60)
 endfunction()
 
-foreach(part geometry scenario render)
+foreach(part geometry scenario planning render)
   if(TARGET terraclean::${part})
     terraclean_add_gtest(${part})
   endif()
 endforeach()
+
+# The planning tests check every plan with an independent checker that shares
+# no code with the planner.
+if(TARGET test_planning)
+  target_sources(test_planning PRIVATE support/plan_checker.cpp)
+endif()

@@ -19,7 +19,7 @@ std::string_view description_of(std::string_view name) {
       {"fig10", "Example 2: a closed ring of cans, start places inside, robot outside (PAPER.md, Fig. 10)"},
       {"fig12", "a dense row of cans that encloses nothing, still solvable (PAPER.md, Fig. 12)"},
       {"fig7", "a minimal corridor blocked by a neighbour, and a start place occupied (PAPER.md, Fig. 7)"},
-      {"fig9", "Example 1: cans closer than 2 R_MR near the line, leaving no start place (PAPER.md, Fig. 9)"},
+      {"fig9", "Example 1: three cans closer than 2 R_MR by the line, left with no start place, and two free cans (PAPER.md, Fig. 9)"},
       {"kegelring", "Kegelring contest ring: 1 m across, 50 mm line, eight cans 70 mm across"},
   };
   for (const Entry& entry : kDescriptions) {
