@@ -247,5 +247,61 @@ TEST(RenderCanvas, ScaleBarHasRoundLengthNearAFifth) {
   }
 }
 
+TEST(Canvas, ToWorldInvertsToPixel) {
+  const Canvas canvas({{-1.0, -0.5}, {1.0, 0.5}}, 0.1, 300, cv::Scalar(0, 0, 0));
+  for (const Vec2& p : {Vec2(0.0, 0.0), Vec2(-1.1, 0.6), Vec2(0.37, -0.21)}) {
+    const Vec2 back = canvas.to_world(canvas.to_pixel(p));
+    EXPECT_NEAR(back.x(), p.x(), 1e-12);
+    EXPECT_NEAR(back.y(), p.y(), 1e-12);
+  }
+}
+
+TEST(Canvas, ExtendKeepsWorldPositionsAndScale) {
+  Canvas canvas({{0.0, 0.0}, {1.0, 1.0}}, 0.0, 100, cv::Scalar(0, 0, 0));
+  canvas.fill_disc({{0.5, 0.5}, 0.1}, cv::Scalar(255, 255, 255));
+  const cv::Point2d before = canvas.to_pixel({0.5, 0.5});
+  canvas.extend_to_include({{-0.2, 0.0}, {1.0, 1.3}}, cv::Scalar(9, 9, 9));
+  EXPECT_EQ(canvas.image().cols, 120);
+  EXPECT_EQ(canvas.image().rows, 130);
+  EXPECT_DOUBLE_EQ(canvas.scale(), 100.0);
+  const cv::Point2d after = canvas.to_pixel({0.5, 0.5});
+  EXPECT_NEAR(after.x - before.x, 20.0, 1e-9);
+  EXPECT_NEAR(after.y - before.y, 30.0, 1e-9);
+  EXPECT_EQ(canvas.image().at<cv::Vec3b>(static_cast<int>(after.y), static_cast<int>(after.x)),
+            cv::Vec3b(255, 255, 255));
+  EXPECT_EQ(canvas.image().at<cv::Vec3b>(0, 0), cv::Vec3b(9, 9, 9));
+  canvas.extend_to_include({{0.2, 0.2}, {0.8, 0.8}}, cv::Scalar(9, 9, 9));  // already shown
+  EXPECT_EQ(canvas.image().size(), cv::Size(120, 130));
+}
+
+TEST(Canvas, TranslucentFillBlends) {
+  Canvas canvas({{0.0, 0.0}, {1.0, 1.0}}, 0.0, 100, cv::Scalar(0, 0, 200));
+  const geometry::OrientedRect rect({0.5, 0.5}, 0.4, 0.4, 0.3);
+  canvas.fill_rect_translucent(rect, cv::Scalar(200, 0, 0), 0.25);
+  const cv::Vec3b centre = canvas.image().at<cv::Vec3b>(50, 50);
+  EXPECT_NEAR(centre[0], 50, 1);
+  EXPECT_NEAR(centre[2], 150, 1);
+  EXPECT_EQ(canvas.image().at<cv::Vec3b>(2, 2), cv::Vec3b(0, 0, 200));
+  canvas.fill_rect_translucent(rect, cv::Scalar(200, 0, 0), 0.0);  // no-op
+  EXPECT_EQ(canvas.image().at<cv::Vec3b>(50, 50), centre);
+}
+
+TEST(Canvas, PolylineAndTextSize) {
+  Canvas canvas({{0.0, 0.0}, {1.0, 1.0}}, 0.0, 100, cv::Scalar(0, 0, 0));
+  canvas.polyline({{0.1, 0.5}, {0.5, 0.5}, {0.5, 0.1}}, cv::Scalar(255, 255, 255), 3);
+  EXPECT_GT(canvas.image().at<cv::Vec3b>(50, 30)[0], 200);
+  EXPECT_GT(canvas.image().at<cv::Vec3b>(70, 50)[0], 200);
+  EXPECT_EQ(canvas.image().at<cv::Vec3b>(30, 30)[0], 0);
+  canvas.polyline({{0.9, 0.9}}, cv::Scalar(255, 255, 255), 3);  // one point: nothing
+  EXPECT_EQ(canvas.image().at<cv::Vec3b>(10, 90)[0], 0);
+
+  int baseline = -1;
+  const cv::Size size = canvas.text_size("12", 20.0, &baseline);
+  EXPECT_NEAR(size.height, 20, 1);
+  EXPECT_GT(size.width, 20);
+  EXPECT_GE(baseline, 0);
+  EXPECT_EQ(canvas.text_size("", 20.0).width, 0);
+}
+
 }  // namespace
 }  // namespace terraclean::render

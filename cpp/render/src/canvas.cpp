@@ -117,8 +117,9 @@ void blend(cv::Mat image, const cv::Mat& alpha, const cv::Scalar& colour) {
 }
 
 /// Paints the convex `outer` polygon minus the convex `hole` (may be empty),
-/// by exact area coverage.
-void paint_coverage(cv::Mat& image, const Polygon& outer, const Polygon& hole, const cv::Scalar& colour) {
+/// by exact area coverage, at `opacity` in [0, 1].
+void paint_coverage(cv::Mat& image, const Polygon& outer, const Polygon& hole, const cv::Scalar& colour,
+                    double opacity = 1.0) {
   if (outer.size() < 3 || !std::all_of(outer.begin(), outer.end(), finite) ||
       !std::all_of(hole.begin(), hole.end(), finite)) {
     return;
@@ -150,19 +151,30 @@ void paint_coverage(cv::Mat& image, const Polygon& outer, const Polygon& hole, c
   if (hole.size() >= 3) sample_convex(fine, in_fine_roi(hole), 0);
   cv::Mat alpha;
   cv::resize(fine, alpha, roi.size(), 0.0, 0.0, cv::INTER_AREA);
+  if (opacity < 1.0) alpha.convertTo(alpha, -1, std::max(0.0, opacity));
   blend(image(roi), alpha, colour);
 }
 
 int thickness_at_least_one(int thickness_px) { return std::max(1, thickness_px); }
+
+/// The font scale and stroke thickness that give text a cap height of
+/// `height_px`.
+struct TextStyle {
+  double font_scale;
+  int thickness;
+};
+
+TextStyle text_style(double height_px) {
+  const double reference = cv::getTextSize("0", kFont, 1.0, 1, nullptr).height;
+  return {std::min(height_px, 1000.0) / reference, std::max(1, static_cast<int>(std::lround(height_px / 12.0)))};
+}
 
 /// Draws text with its baseline's left end at `origin` [px], kept inside the
 /// image where it fits; text under kMinTextPx is skipped.
 void put_text(cv::Mat& image, cv::Point2d origin, std::string_view label, const cv::Scalar& colour,
               double height_px) {
   if (label.empty() || !(height_px >= kMinTextPx) || !finite(origin)) return;
-  const double reference = cv::getTextSize("0", kFont, 1.0, 1, nullptr).height;
-  const double font_scale = std::min(height_px, 1000.0) / reference;
-  const int thickness = std::max(1, static_cast<int>(std::lround(height_px / 12.0)));
+  const auto [font_scale, thickness] = text_style(height_px);
   const std::string text(label);
   int baseline = 0;
   const cv::Size size = cv::getTextSize(text, kFont, font_scale, thickness, &baseline);
@@ -216,6 +228,35 @@ Canvas::Canvas(const geometry::Bounds& world, double margin, int width_px, const
 
 cv::Point2d Canvas::to_pixel(const Vec2& p) const {
   return {(p.x() - origin_.x()) * scale_, (origin_.y() - p.y()) * scale_};
+}
+
+Vec2 Canvas::to_world(const cv::Point2d& px) const {
+  return {origin_.x() + px.x / scale_, origin_.y() - px.y / scale_};
+}
+
+void Canvas::extend_to_include(const geometry::Bounds& world, const cv::Scalar& background) {
+  if (!world.min.allFinite() || !world.max.allFinite()) return;
+  const cv::Point2d top_left = to_pixel({world.min.x(), world.max.y()});
+  const cv::Point2d bottom_right = to_pixel({world.max.x(), world.min.y()});
+  // Pixels to add on one side, at most `room`; rounding noise of a
+  // millionth of a pixel adds none.
+  const auto grow = [](double overflow_px, int& room) {
+    const int pixels =
+        static_cast<int>(std::clamp(std::ceil(overflow_px - 1e-6), 0.0, static_cast<double>(room)));
+    room -= pixels;
+    return pixels;
+  };
+  int width_room = kMaxSide - image_.cols;
+  int height_room = kMaxSide - image_.rows;
+  const int left = grow(-top_left.x, width_room);
+  const int right = grow(bottom_right.x - image_.cols, width_room);
+  const int top = grow(-top_left.y, height_room);
+  const int bottom = grow(bottom_right.y - image_.rows, height_room);
+  if (left + right + top + bottom == 0) return;
+  cv::Mat grown;
+  cv::copyMakeBorder(image_, grown, top, bottom, left, right, cv::BORDER_CONSTANT, background);
+  image_ = grown;
+  origin_ = Vec2(origin_.x() - left / scale_, origin_.y() + top / scale_);
 }
 
 namespace {
@@ -320,6 +361,13 @@ void Canvas::fill_rect(const geometry::OrientedRect& rect, const cv::Scalar& col
   paint_coverage(image_, corners, {}, colour);
 }
 
+void Canvas::fill_rect_translucent(const geometry::OrientedRect& rect, const cv::Scalar& colour, double opacity) {
+  if (!(opacity > 0.0)) return;
+  Polygon corners;
+  for (const Vec2& corner : rect.corners()) corners.push_back(to_pixel(corner));
+  paint_coverage(image_, corners, {}, colour, std::min(1.0, opacity));
+}
+
 void Canvas::stroke_rect(const geometry::OrientedRect& rect, const cv::Scalar& colour, int thickness_px) {
   std::vector<cv::Point> corners;
   for (const Vec2& corner : rect.corners()) corners.push_back(to_fixed(to_pixel(corner)));
@@ -329,6 +377,14 @@ void Canvas::stroke_rect(const geometry::OrientedRect& rect, const cv::Scalar& c
 void Canvas::line(const Vec2& a, const Vec2& b, const cv::Scalar& colour, int thickness_px) {
   cv::line(image_, to_fixed(to_pixel(a)), to_fixed(to_pixel(b)), colour, thickness_at_least_one(thickness_px),
            cv::LINE_AA, kShift);
+}
+
+void Canvas::polyline(const std::vector<Vec2>& points, const cv::Scalar& colour, int thickness_px) {
+  if (points.size() < 2) return;
+  std::vector<cv::Point> fixed;
+  fixed.reserve(points.size());
+  for (const Vec2& p : points) fixed.push_back(to_fixed(to_pixel(p)));
+  cv::polylines(image_, fixed, false, colour, thickness_at_least_one(thickness_px), cv::LINE_AA, kShift);
 }
 
 void Canvas::arrow(const Vec2& from, const Vec2& to, const cv::Scalar& colour, int thickness_px) {
@@ -353,6 +409,17 @@ void Canvas::text(const Vec2& anchor, std::string_view label, const cv::Scalar& 
 
 void Canvas::text_px(const cv::Point& origin, std::string_view label, const cv::Scalar& colour, double height_px) {
   put_text(image_, cv::Point2d(origin.x, origin.y), label, colour, height_px);
+}
+
+cv::Size Canvas::text_size(std::string_view label, double height_px, int* baseline) const {
+  int depth = 0;
+  cv::Size size(0, 0);
+  if (!label.empty() && height_px > 0.0 && std::isfinite(height_px)) {
+    const auto [font_scale, thickness] = text_style(height_px);
+    size = cv::getTextSize(std::string(label), kFont, font_scale, thickness, &depth);
+  }
+  if (baseline != nullptr) *baseline = depth;
+  return size;
 }
 
 void Canvas::scale_bar(const cv::Scalar& colour) {
