@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   int status = kSuccess;
   add_validate_command(app, status);
   add_generate_command(app, status);
+  add_plan_command(app, status);
   add_render_command(app, status);
   add_examples_command(app, status);
   try {
