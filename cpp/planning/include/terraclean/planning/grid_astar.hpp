@@ -46,9 +46,11 @@ struct GridPath {
 /// orthogonal neighbours, as in most grid planners. The heuristic is the
 /// octile distance for `diagonal_cost` (consistent, so paths are optimal).
 /// Ties in f are broken towards the larger g, then the smaller cell index
-/// (row-major), so the same grid always gives the same path. (With a
-/// non-integer diagonal cost, f is compared as a double and g, in that tie
-/// break, as a float.) Buffers grow to the largest grid seen and are reused:
+/// (row-major), so the same grid always gives the same path. Costs are
+/// summed exactly, in whole units of 2^-16 straight steps (the diagonal cost
+/// rounded to them), so that equal-cost paths tie exactly and the tie break
+/// keeps the search narrow; g in that tie break is compared as a float. The
+/// reported cost is exact for the path found. Buffers grow to the largest grid seen and are reused:
 /// a search allocates nothing once they are big enough, and clears nothing
 /// (but for a sweep of the per-cell marks once every 1023 searches with
 /// diagonal cost 1). Grids have at most 2^32 - 1 cells. One instance must not
