@@ -7,3 +7,11 @@ terraclean_target_defaults(bench_scenario)
 add_executable(bench_render bench_render.cpp)
 target_link_libraries(bench_render PRIVATE terraclean::render benchmark::benchmark)
 terraclean_target_defaults(bench_render)
+
+add_executable(bench_grid_astar bench_grid_astar.cpp)
+target_link_libraries(bench_grid_astar PRIVATE terraclean::planning benchmark::benchmark)
+terraclean_target_defaults(bench_grid_astar)
+
+add_executable(bench_planning bench_planning.cpp)
+target_link_libraries(bench_planning PRIVATE terraclean::planning benchmark::benchmark)
+terraclean_target_defaults(bench_planning)
