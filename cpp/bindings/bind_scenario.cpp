@@ -9,6 +9,7 @@
 #include <string>
 
 #include "bindings.hpp"
+#include "conversions.hpp"
 #include "json_convert.hpp"
 #include "terraclean/scenario/examples.hpp"
 #include "terraclean/scenario/file_io.hpp"
@@ -26,8 +27,6 @@ using scenario::Scenario;
 
 namespace {
 
-py::tuple xy(const geometry::Vec2& p) { return py::make_tuple(p.x(), p.y()); }
-
 /// Raises terraclean.ScenarioError(message, source, problems).
 void raise_scenario_error(const scenario::ScenarioError& error) {
   const py::module_ errors = py::module_::import("terraclean._errors");
@@ -38,8 +37,6 @@ void raise_scenario_error(const scenario::ScenarioError& error) {
   const py::object exception = errors.attr("ScenarioError")(error.what(), error.source(), problems);
   PyErr_SetObject(errors.attr("ScenarioError").ptr(), exception.ptr());
 }
-
-std::string fspath(const py::object& path) { return py::module_::import("os").attr("fspath")(path).cast<std::string>(); }
 
 std::string describe(const Scenario& s) {
   return "<Scenario '" + s.name + "': " + (s.territory.is_circle() ? "circle" : "polygon") + " territory, " +

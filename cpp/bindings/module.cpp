@@ -5,8 +5,10 @@
 #include "bindings.hpp"
 
 PYBIND11_MODULE(_core, module) {
-  module.doc() = "terraclean's C++ core: scenarios, geometry and pictures";
+  module.doc() = "terraclean's C++ core: scenarios, geometry, planning and pictures";
   module.attr("__version__") = TERRACLEAN_VERSION;
   terraclean::bindings::bind_scenario(module);
   terraclean::bindings::bind_render(module);
+  terraclean::bindings::bind_planning(module);
+  terraclean::bindings::bind_grid_astar(module);
 }

@@ -1,0 +1,27 @@
+#pragma once
+// Small conversions that several bind_<part>.cpp files share: points as
+// tuples, path-like objects as strings, and pictures.
+
+#include <pybind11/pybind11.h>
+
+#include <opencv2/core.hpp>
+#include <string>
+
+#include "terraclean/geometry/types.hpp"
+#include "terraclean/render/top_down.hpp"
+
+namespace terraclean::bindings {
+
+/// A point as the tuple (x, y) [m].
+pybind11::tuple xy(const geometry::Vec2& p);
+
+/// os.fspath(path) as a string: str and pathlib paths alike.
+std::string fspath(const pybind11::object& path);
+
+/// Picture settings; raises ValueError naming `width` outside [16, 16384] px.
+render::TopDownOptions picture_options(int width_px, bool labels = true);
+
+/// `image` encoded as PNG bytes.
+pybind11::bytes png_bytes(const cv::Mat& image);
+
+}  // namespace terraclean::bindings
