@@ -1,20 +1,24 @@
 """terraclean: a robot that clears a territory by pushing every object out.
 
-The C++ core (``terraclean._core``) holds the scenario model, geometry and
-pictures; this package is its Python face.
+The C++ core (``terraclean._core``) holds the scenario model, geometry, the
+planner and pictures; this package is its Python face.
 
 >>> import terraclean
 >>> ring = terraclean.Scenario.load("kegelring")      # a built-in example
 >>> len(ring.objects)
 8
 >>> ring.render("kegelring.png")                       # doctest: +SKIP
+>>> plan = terraclean.plan(ring)                       # the paper's Algorithm 3
+>>> plan.outcome, len(plan.pushes)
+('cleared', 8)
+>>> plan.render("kegelring-plan.png")                  # doctest: +SKIP
 """
 
 from __future__ import annotations
 
 from terraclean import _core
-from terraclean._core import GeneratorError, Object, Robot, Scenario, Territory
-from terraclean._errors import Problem, ScenarioError
+from terraclean._core import GeneratorError, Object, Plan, Push, Remaining, Robot, Scenario, Territory, plan
+from terraclean._errors import PreconditionError, Problem, ScenarioError
 from terraclean._generate import generate
 
 __version__: str = _core.__version__
@@ -22,7 +26,11 @@ __version__: str = _core.__version__
 __all__ = [
     "GeneratorError",
     "Object",
+    "Plan",
+    "PreconditionError",
     "Problem",
+    "Push",
+    "Remaining",
     "Robot",
     "Scenario",
     "ScenarioError",
@@ -30,6 +38,7 @@ __all__ = [
     "__version__",
     "examples",
     "generate",
+    "plan",
 ]
 
 

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from typing import NamedTuple
 
-__all__ = ["Problem", "ScenarioError"]
+__all__ = ["PreconditionError", "Problem", "ScenarioError"]
 
 
 class Problem(NamedTuple):
@@ -41,3 +41,20 @@ class ScenarioError(ValueError):
 
     def __reduce__(self):
         return (type(self), (str(self), self.source, self.problems))
+
+
+class PreconditionError(ValueError):
+    """Algorithm 1 or 2 asked for where its precondition does not hold.
+
+    ``precondition`` names it: ``"one_object"`` (Algorithm 1 needs exactly
+    one object), ``"clear_minimal_corridors"`` or ``"spacing"`` (Algorithm 2
+    needs every minimal corridor clear and the objects 2 R_MR apart). The
+    message says which objects break it. Algorithm 3 has no precondition.
+    """
+
+    def __init__(self, message: str, precondition: str):
+        super().__init__(message)
+        self.precondition = precondition
+
+    def __reduce__(self):
+        return (type(self), (str(self), self.precondition))
