@@ -1,11 +1,12 @@
 #!/usr/bin/env bash
-# Runs every test: the C++ suite (GoogleTest under CTest), a short fuzz run of
-# the scenario loader under AddressSanitizer and UndefinedBehaviorSanitizer,
-# and the Python suite (pytest) against the installed package.
+# Runs every test: the C++ suite (GoogleTest under CTest), short fuzz runs of
+# the scenario loader, the plan reader and the planner under AddressSanitizer
+# and UndefinedBehaviorSanitizer, and the Python suite (pytest) against the
+# installed package.
 #
 #   bash scripts/test.sh
 #
-# TERRACLEAN_FUZZ_SECONDS (default 20) bounds the fuzz run.
+# TERRACLEAN_FUZZ_SECONDS (default 20) bounds each fuzz run.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs=$(nproc)
@@ -18,13 +19,22 @@ bash scripts/setup.sh
 echo "==> C++ tests (CTest)"
 ctest --test-dir "$TERRACLEAN_BUILD_DIR" --output-on-failure -j "$jobs"
 
-echo "==> fuzzing the scenario loader with ASan + UBSan"
+echo "==> fuzzing the scenario loader, the plan reader and the planner with ASan + UBSan"
 cmake -S . -B build/sanitize -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DTERRACLEAN_SANITIZE=address,undefined -DTERRACLEAN_BUILD_FUZZERS=ON \
   -DTERRACLEAN_BUILD_TESTS=OFF -DTERRACLEAN_BUILD_PYTHON=OFF >/dev/null
-cmake --build build/sanitize --target fuzz_scenario_loader -j "$jobs"
-ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-  build/sanitize/fuzz/fuzz_scenario_loader --seconds "${TERRACLEAN_FUZZ_SECONDS:-20}" examples/*.json
+cmake --build build/sanitize --target fuzz_scenario_loader fuzz_plan_loader fuzz_planner -j "$jobs"
+seconds=${TERRACLEAN_FUZZ_SECONDS:-20}
+plan_seeds=build/sanitize/plan-seeds
+mkdir -p "$plan_seeds"
+for example in examples/*.json; do
+  # Impossible examples exit 1 and still write their plan.
+  .venv/bin/terraclean plan "$example" -q -o "$plan_seeds/$(basename "$example")" || [ $? -eq 1 ]
+done
+export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+build/sanitize/fuzz/fuzz_scenario_loader --seconds "$seconds" examples/*.json
+build/sanitize/fuzz/fuzz_plan_loader --seconds "$seconds" "$plan_seeds"/*.json
+build/sanitize/fuzz/fuzz_planner --seconds "$seconds" examples/*.json
 
 echo "==> Python tests (pytest)"
 .venv/bin/python -m pytest
