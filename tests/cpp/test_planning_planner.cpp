@@ -293,9 +293,10 @@ TEST(Planner, ConfigurationOutOfRangeIsRejected) {
   EXPECT_THROW(Planner{config}, std::invalid_argument);
 }
 
-TEST(Planner, DefaultGridIsOneCentimetreOrScaleOver200) {
+TEST(Planner, DefaultGridIsOneCentimetreOrScaleOver200WithinALimit) {
   EXPECT_DOUBLE_EQ(default_grid_resolution(ConvexRegion::circle({0, 0}, 0.5)), 0.005);
   EXPECT_DOUBLE_EQ(default_grid_resolution(ConvexRegion::square({0, 0}, 10.0)), 0.01);
+  EXPECT_DOUBLE_EQ(default_grid_resolution(ConvexRegion::square({0, 0}, 100.0)), 0.025);
 }
 
 }  // namespace

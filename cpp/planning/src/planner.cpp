@@ -50,7 +50,8 @@ std::string describe_number(double value) {
 }  // namespace
 
 double default_grid_resolution(const geometry::ConvexRegion& territory) {
-  return std::min(0.01, territory.extent() / 200.0);
+  const double scale = territory.extent();
+  return std::max(std::min(0.01, scale / 200.0), scale / 4000.0);
 }
 
 PreconditionError::PreconditionError(std::string precondition, const std::string& detail)

@@ -32,8 +32,10 @@ struct PlannerConfig {
 };
 
 /// The default A* cell size [m]: 1 cm, or the territory's scale (the larger
-/// side of its bounding box) / 200, whichever is finer. So a 1 m ring gets
-/// 5 mm cells, and a 10 m field 1 cm cells.
+/// side of its bounding box) / 200, whichever is finer; but never finer than
+/// the scale / 4000, so that the grid keeps within 4000 cells a side. So a
+/// 1 m ring gets 5 mm cells, a 10 m field 1 cm cells, and a 100 m field
+/// 2.5 cm cells.
 double default_grid_resolution(const geometry::ConvexRegion& territory);
 
 /// The state the planner sees: the territory and the objects on it. Objects
