@@ -1,47 +1,20 @@
 #pragma once
-// Scenarios built in code for the planner's tests, and planning with every
-// plan checked by the independent checker (support/plan_checker.hpp).
+// Planning with every plan checked by the independent checker
+// (support/plan_checker.hpp).
 
 #include <gtest/gtest.h>
 
-#include <initializer_list>
 #include <string>
 #include <vector>
 
+#include "scenario_fixtures.hpp"
 #include "support/plan_checker.hpp"
 #include "terraclean/planning/plan_json.hpp"
 #include "terraclean/planning/planner.hpp"
 #include "terraclean/scenario/json.hpp"
 #include "terraclean/scenario/scenario.hpp"
-#include "terraclean/scenario/validate.hpp"
 
 namespace terraclean::test {
-
-struct PlacedObject {
-  std::string id;
-  double x;
-  double y;
-  double radius = 0.035;
-};
-
-/// A valid scenario: the territory, the robot at (x, y) with the default
-/// Kegelring robot, and circular objects.
-inline scenario::Scenario make_scenario(const geometry::ConvexRegion& territory, double robot_x, double robot_y,
-                                        std::initializer_list<PlacedObject> objects) {
-  scenario::Scenario built;
-  built.name = "test";
-  built.territory = territory;
-  built.robot.pose.position = {robot_x, robot_y};
-  for (const PlacedObject& placed : objects) {
-    scenario::Object object;
-    object.id = placed.id;
-    object.position = {placed.x, placed.y};
-    object.radius = placed.radius;
-    built.objects.push_back(object);
-  }
-  scenario::require_valid(built, "test");
-  return built;
-}
 
 /// The independent checker's verdict on `plan`, one message per line.
 inline std::string plan_violations(const scenario::Scenario& scenario, const planning::Plan& plan) {

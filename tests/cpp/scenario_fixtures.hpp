@@ -1,8 +1,13 @@
 #pragma once
-// A small valid scenario as JSON, for tests to break one rule at a time.
+// A small valid scenario as JSON, for tests to break one rule at a time, and
+// scenarios built in code.
 
+#include <initializer_list>
 #include <nlohmann/json.hpp>
 #include <string>
+
+#include "terraclean/scenario/scenario.hpp"
+#include "terraclean/scenario/validate.hpp"
 
 namespace terraclean::test {
 
@@ -20,6 +25,32 @@ inline nlohmann::ordered_json valid_scenario_json() {
     "physics": {"floor_friction": 0.35, "object_friction": 0.5, "time_step": 0.0166667},
     "time_limit": 120
   })");
+}
+
+struct PlacedObject {
+  std::string id;
+  double x;
+  double y;
+  double radius = 0.035;
+};
+
+/// A valid scenario: the territory, the robot at (x, y) with the default
+/// Kegelring robot, and circular objects.
+inline scenario::Scenario make_scenario(const geometry::ConvexRegion& territory, double robot_x, double robot_y,
+                                        std::initializer_list<PlacedObject> objects) {
+  scenario::Scenario built;
+  built.name = "test";
+  built.territory = territory;
+  built.robot.pose.position = {robot_x, robot_y};
+  for (const PlacedObject& placed : objects) {
+    scenario::Object object;
+    object.id = placed.id;
+    object.position = {placed.x, placed.y};
+    object.radius = placed.radius;
+    built.objects.push_back(object);
+  }
+  scenario::require_valid(built, "test");
+  return built;
 }
 
 }  // namespace terraclean::test

@@ -1,0 +1,9 @@
+add_library(terraclean_behavior
+  src/run.cpp
+  src/executive.cpp
+  src/sim_link.cpp
+  src/run_json.cpp)
+add_library(terraclean::behavior ALIAS terraclean_behavior)
+target_include_directories(terraclean_behavior PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(terraclean_behavior PUBLIC terraclean::planning terraclean::control terraclean::sim)
+terraclean_target_defaults(terraclean_behavior)

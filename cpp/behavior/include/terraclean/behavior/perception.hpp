@@ -1,0 +1,27 @@
+#pragma once
+/// What the executive sees: the world interface of the sense-plan-act loop.
+/// Simulator ground truth now (sim_link.hpp), the vision pipeline later.
+
+#include <vector>
+
+#include "terraclean/scenario/scenario.hpp"
+
+namespace terraclean::behavior {
+
+/// One observation.
+struct WorldView {
+  double time = 0.0;                     ///< When it was taken [s].
+  scenario::Pose robot;                  ///< The robot's pose [m, rad].
+  std::vector<scenario::Object> objects; ///< Objects still on the territory, where they are now.
+  std::vector<scenario::Object> gone;    ///< Objects already out, where they are now.
+  double outside_for = 0.0;              ///< How long the robot's body has been fully outside, at a stretch [s].
+};
+
+class Perception {
+ public:
+  virtual ~Perception() = default;
+  /// The current state of the world.
+  virtual WorldView observe() = 0;
+};
+
+}  // namespace terraclean::behavior

@@ -1,0 +1,57 @@
+#pragma once
+/// The executive on the simulator: Perception from its ground truth, a
+/// RobotDriver that steps it, and simulate(), a whole run.
+
+#include <cstdint>
+#include <functional>
+
+#include "terraclean/behavior/executive.hpp"
+#include "terraclean/sim/simulator.hpp"
+
+namespace terraclean::behavior {
+
+/// Ground truth of a simulator, as the executive would see it from a perfect camera.
+class SimPerception final : public Perception {
+ public:
+  explicit SimPerception(const sim::Simulator& simulator) : simulator_(simulator) {}
+  WorldView observe() override;
+
+ private:
+  const sim::Simulator& simulator_;
+  double outside_since_ = -1.0;
+};
+
+/// Called after every simulator step, e.g. to record video frames.
+using StepObserver = std::function<void(const sim::Simulator& simulator)>;
+
+/// Steps the simulator once per control period.
+class SimDriver final : public RobotDriver {
+ public:
+  explicit SimDriver(sim::Simulator& simulator, StepObserver observer = {})
+      : simulator_(simulator), observer_(std::move(observer)) {}
+  void drive(const control::WheelSpeeds& wheels) override {
+    simulator_.step({wheels.left, wheels.right});
+    if (observer_) {
+      observer_(simulator_);
+    }
+  }
+  double period() const override { return simulator_.time_step(); }
+
+ private:
+  sim::Simulator& simulator_;
+  StepObserver observer_;
+};
+
+struct SimulateOptions {
+  std::uint64_t seed = 0;          ///< Seeds the simulator's noise.
+  double odometry_noise = 0.0;     ///< See sim::SimOptions.
+  ExecutiveConfig executive;
+  RunProgress progress;            ///< Optional progress callback.
+  StepObserver observer;           ///< Optional, called after every step.
+};
+
+/// Runs the closed-loop executive on a fresh simulator of `scenario`: the
+/// whole terraclean-run result, objects, time outside and collisions included.
+RunResult simulate(const scenario::Scenario& scenario, const SimulateOptions& options = {});
+
+}  // namespace terraclean::behavior

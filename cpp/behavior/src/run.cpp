@@ -1,0 +1,19 @@
+#include "terraclean/behavior/run.hpp"
+
+namespace terraclean::behavior {
+
+std::string_view to_string(RunOutcome outcome) {
+  switch (outcome) {
+    case RunOutcome::cleared:
+      return "cleared";
+    case RunOutcome::impossible:
+      return "impossible";
+    case RunOutcome::timeout:
+      return "timeout";
+    case RunOutcome::failed:
+      return "failed";
+  }
+  return "unknown";
+}
+
+}  // namespace terraclean::behavior

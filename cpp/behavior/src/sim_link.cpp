@@ -1,0 +1,49 @@
+#include "terraclean/behavior/sim_link.hpp"
+
+#include <chrono>
+
+namespace terraclean::behavior {
+
+WorldView SimPerception::observe() {
+  WorldView view;
+  view.time = simulator_.time();
+  view.robot = simulator_.robot().pose;
+  const auto& objects = simulator_.scenario().objects;
+  const auto& states = simulator_.objects();
+  for (std::size_t i = 0; i < states.size(); ++i) {
+    scenario::Object seen = objects[i];
+    seen.position = states[i].position;
+    seen.angle = states[i].angle;
+    (states[i].removed ? view.gone : view.objects).push_back(seen);
+  }
+  if (simulator_.robot_outside()) {
+    if (outside_since_ < 0.0) {
+      outside_since_ = view.time;
+    }
+    view.outside_for = view.time - outside_since_;
+  } else {
+    outside_since_ = -1.0;
+  }
+  return view;
+}
+
+RunResult simulate(const scenario::Scenario& scenario, const SimulateOptions& options) {
+  const auto began = std::chrono::steady_clock::now();
+  sim::SimOptions sim_options;
+  sim_options.seed = options.seed;
+  sim_options.odometry_noise = options.odometry_noise;
+  sim::Simulator simulator(scenario, sim_options);
+  SimPerception perception(simulator);
+  SimDriver driver(simulator, options.observer);
+  Executive executive(scenario, options.executive);
+  RunResult result = executive.run(perception, driver, options.progress);
+  for (const auto& state : simulator.objects()) {
+    result.objects.push_back({state.id, state.position, state.removed, state.removed_at});
+  }
+  result.time_outside = simulator.time_outside();
+  result.collisions = simulator.collisions();
+  result.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
+  return result;
+}
+
+}  // namespace terraclean::behavior
