@@ -15,3 +15,11 @@ terraclean_target_defaults(bench_grid_astar)
 add_executable(bench_planning bench_planning.cpp)
 target_link_libraries(bench_planning PRIVATE terraclean::planning benchmark::benchmark)
 terraclean_target_defaults(bench_planning)
+
+add_executable(bench_behavior bench_behavior.cpp)
+target_link_libraries(bench_behavior PRIVATE terraclean::behavior benchmark::benchmark)
+terraclean_target_defaults(bench_behavior)
+
+add_executable(bench_sim bench_sim.cpp)
+target_link_libraries(bench_sim PRIVATE terraclean::sim benchmark::benchmark)
+terraclean_target_defaults(bench_sim)

@@ -6,10 +6,11 @@ add_executable(terraclean_cli
   validate_command.cpp
   generate_command.cpp
   plan_command.cpp
+  simulate_command.cpp
   render_command.cpp
   examples_command.cpp)
 set_target_properties(terraclean_cli PROPERTIES OUTPUT_NAME terraclean)
-target_link_libraries(terraclean_cli PRIVATE terraclean::scenario terraclean::planning terraclean::render CLI11::CLI11)
+target_link_libraries(terraclean_cli PRIVATE terraclean::scenario terraclean::planning terraclean::behavior terraclean::render opencv_videoio CLI11::CLI11)
 target_compile_definitions(terraclean_cli PRIVATE TERRACLEAN_VERSION="${PROJECT_VERSION}")
 terraclean_target_defaults(terraclean_cli)
 

@@ -9,6 +9,7 @@ namespace terraclean::apps {
 void add_validate_command(CLI::App& app, int& status);
 void add_generate_command(CLI::App& app, int& status);
 void add_plan_command(CLI::App& app, int& status);
+void add_simulate_command(CLI::App& app, int& status);
 void add_render_command(CLI::App& app, int& status);
 void add_examples_command(CLI::App& app, int& status);
 

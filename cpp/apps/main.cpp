@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   add_validate_command(app, status);
   add_generate_command(app, status);
   add_plan_command(app, status);
+  add_simulate_command(app, status);
   add_render_command(app, status);
   add_examples_command(app, status);
   try {

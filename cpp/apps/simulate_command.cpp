@@ -1,0 +1,160 @@
+// `terraclean simulate FILE`: a physics run with the closed-loop executive.
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <opencv2/videoio.hpp>
+#include <thread>
+
+#include "commands.hpp"
+#include "exit_codes.hpp"
+#include "terraclean/behavior/run_json.hpp"
+#include "terraclean/behavior/sim_link.hpp"
+#include "terraclean/render/run_picture.hpp"
+#include "terraclean/scenario/file_io.hpp"
+#include "terraclean/scenario/json.hpp"
+
+namespace terraclean::apps {
+
+namespace {
+
+using geometry::Vec2;
+
+struct SimulateArguments {
+  std::string scenario;
+  std::string policy = "primitive";
+  std::uint64_t seed = 0;
+  bool json = false;
+  std::string output;
+  std::string image;
+  std::string video;
+  bool realtime = false;
+  bool quiet = false;
+};
+
+/// Video frames every 1/fps of simulated time, into an MP4 via OpenCV.
+class VideoRecorder {
+ public:
+  VideoRecorder(const std::string& path, const scenario::Scenario& scenario) : scenario_(scenario) {
+    options_.width_px = 640;
+    options_.labels = false;
+    const cv::Mat first = frame(scenario_.robot.pose, 0.0, nullptr);
+    writer_.open(path, cv::VideoWriter::fourcc('m', 'p', '4', 'v'), kFramesPerSecond, first.size());
+    if (!writer_.isOpened()) {
+      throw std::invalid_argument("cannot write video " + path + " (OpenCV has no MP4 encoder here?)");
+    }
+    writer_.write(first);
+  }
+
+  void observe(const sim::Simulator& simulator) {
+    trajectory_.push_back(simulator.robot().pose.position);
+    if (simulator.time() + 1e-9 < next_frame_) {
+      return;
+    }
+    next_frame_ += 1.0 / kFramesPerSecond;
+    writer_.write(frame(simulator.robot().pose, simulator.time(), &simulator));
+  }
+
+ private:
+  static constexpr double kFramesPerSecond = 25.0;
+
+  cv::Mat frame(const scenario::Pose& robot, double time, const sim::Simulator* simulator) {
+    std::vector<Vec2> positions;
+    std::vector<double> angles;
+    if (simulator != nullptr) {
+      for (const auto& state : simulator->objects()) {
+        positions.push_back(state.position);
+        angles.push_back(state.angle);
+      }
+    }
+    if (positions.empty()) {
+      for (const auto& object : scenario_.objects) {
+        positions.push_back(object.position);
+        angles.push_back(object.angle);
+      }
+    }
+    return render::render_state(scenario_, positions, angles, robot, trajectory_, time, options_);
+  }
+
+  const scenario::Scenario& scenario_;
+  render::TopDownOptions options_;
+  cv::VideoWriter writer_;
+  std::vector<Vec2> trajectory_;
+  double next_frame_ = 1.0 / kFramesPerSecond;
+};
+
+int run_simulate(const SimulateArguments& args) {
+  if (args.policy != "primitive") {
+    throw std::invalid_argument("--policy must be primitive (the paper's model), got " + args.policy);
+  }
+  const scenario::Scenario loaded = scenario::load_scenario(args.scenario);
+  behavior::SimulateOptions options;
+  options.seed = args.seed;
+  std::unique_ptr<VideoRecorder> video;
+  if (!args.video.empty()) {
+    video = std::make_unique<VideoRecorder>(args.video, loaded);
+  }
+  const auto began = std::chrono::steady_clock::now();
+  const bool terminal = !args.quiet && isatty(STDERR_FILENO) != 0;
+  auto last_report = began;
+  options.observer = [&](const sim::Simulator& simulator) {
+    if (video) {
+      video->observe(simulator);
+    }
+    if (args.realtime) {
+      std::this_thread::sleep_until(began + std::chrono::duration<double>(simulator.time()));
+    }
+  };
+  options.progress = [&](double time) {
+    const auto now = std::chrono::steady_clock::now();
+    if (terminal && now - last_report > std::chrono::milliseconds(250)) {
+      last_report = now;
+      std::fprintf(stderr, "\rsimulated %6.1f s of at most %.0f s", time, loaded.time_limit);
+    }
+    return true;
+  };
+  const behavior::RunResult run = behavior::simulate(loaded, options);
+  if (terminal) {
+    std::fprintf(stderr, "\r%60s\r", "");
+  }
+  const std::string text = behavior::dump_run(run);
+  if (!args.output.empty()) {
+    scenario::write_file_atomically(args.output, text);
+  }
+  if (!args.image.empty()) {
+    render::save_png(render::render_run(loaded, run), args.image);
+  }
+  if (args.json && args.output.empty()) {
+    std::cout << text;
+  } else if (!args.quiet) {
+    std::cout << loaded.name << ": " << behavior::summarize(run);
+    for (const auto* written : {&args.output, &args.image, &args.video}) {
+      if (!written->empty()) {
+        std::cout << "wrote " << *written << '\n';
+      }
+    }
+  }
+  return run.outcome == behavior::RunOutcome::cleared ? kSuccess : kTaskFailed;
+}
+
+}  // namespace
+
+void add_simulate_command(CLI::App& app, int& status) {
+  auto* command = app.add_subcommand(
+      "simulate", "Run the closed-loop executive in the physics simulator; exit 1 unless the territory is cleared");
+  auto args = std::make_shared<SimulateArguments>();
+  command->add_option("FILE", args->scenario, "Scenario file or built-in example name")->required();
+  command->add_option("--policy", args->policy, "Behaviour: primitive (the paper's model)")->capture_default_str();
+  command->add_option("--seed", args->seed, "Seed of the simulator's noise")->capture_default_str();
+  command->add_flag("--json", args->json, "Print the run as JSON (terraclean-run) instead of a summary");
+  command->add_option("-o,--output", args->output, "Write the run JSON to this file");
+  command->add_option("--image", args->image, "Draw the final state and the robot's trajectory into this PNG");
+  command->add_option("--video", args->video, "Record the run as an MP4 video (25 frames per simulated second)");
+  command->add_flag("--realtime", args->realtime, "Run no faster than real time");
+  command->add_flag("-q,--quiet", args->quiet, "Print nothing but errors");
+  command->callback([args, &status] { status = run_reporting_errors([&] { return run_simulate(*args); }); });
+}
+
+}  // namespace terraclean::apps
