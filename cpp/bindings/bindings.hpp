@@ -9,5 +9,6 @@ void bind_scenario(pybind11::module_& module);
 void bind_render(pybind11::module_& module);
 void bind_planning(pybind11::module_& module);
 void bind_grid_astar(pybind11::module_& module);
+void bind_behavior(pybind11::module_& module);
 
 }  // namespace terraclean::bindings

@@ -5,10 +5,11 @@
 #include "bindings.hpp"
 
 PYBIND11_MODULE(_core, module) {
-  module.doc() = "terraclean's C++ core: scenarios, geometry, planning and pictures";
+  module.doc() = "terraclean's C++ core: scenarios, geometry, planning, simulation and pictures";
   module.attr("__version__") = TERRACLEAN_VERSION;
   terraclean::bindings::bind_scenario(module);
   terraclean::bindings::bind_render(module);
   terraclean::bindings::bind_planning(module);
   terraclean::bindings::bind_grid_astar(module);
+  terraclean::bindings::bind_behavior(module);
 }

@@ -17,7 +17,19 @@ planner and pictures; this package is its Python face.
 from __future__ import annotations
 
 from terraclean import _core
-from terraclean._core import GeneratorError, Object, Plan, Push, Remaining, Robot, Scenario, Territory, plan
+from terraclean._core import (
+    GeneratorError,
+    Object,
+    Plan,
+    Push,
+    Remaining,
+    Robot,
+    Run,
+    Scenario,
+    Territory,
+    plan,
+    simulate,
+)
 from terraclean._errors import PreconditionError, Problem, ScenarioError
 from terraclean._generate import generate
 
@@ -32,6 +44,7 @@ __all__ = [
     "Push",
     "Remaining",
     "Robot",
+    "Run",
     "Scenario",
     "ScenarioError",
     "Territory",
@@ -39,6 +52,7 @@ __all__ = [
     "examples",
     "generate",
     "plan",
+    "simulate",
 ]
 
 

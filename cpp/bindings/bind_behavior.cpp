@@ -1,0 +1,121 @@
+// Closed-loop runs in Python: terraclean.simulate() and the Run it returns.
+
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <string>
+
+#include "bindings.hpp"
+#include "conversions.hpp"
+#include "json_convert.hpp"
+#include "terraclean/behavior/run_json.hpp"
+#include "terraclean/behavior/sim_link.hpp"
+#include "terraclean/render/run_picture.hpp"
+
+namespace terraclean::bindings {
+namespace py = pybind11;
+using namespace pybind11::literals;
+using behavior::RunResult;
+
+namespace {
+
+/// A run together with the scenario it ran.
+struct SimulatedRun {
+  scenario::Scenario scenario;
+  RunResult run;
+};
+
+py::bytes run_png(const SimulatedRun& r, int width_px) {
+  return png_bytes(render::render_run(r.scenario, r.run, picture_options(width_px)));
+}
+
+}  // namespace
+
+void bind_behavior(py::module_& m) {
+  py::class_<SimulatedRun>(m, "Run",
+                           "A physics run of the closed-loop executive (terraclean-run), with the robot's "
+                           "trajectory. Made by terraclean.simulate().")
+      .def_property_readonly("outcome", [](const SimulatedRun& r) { return std::string(behavior::to_string(r.run.outcome)); },
+                             "'cleared', 'impossible', 'timeout' or 'failed'.")
+      .def_property_readonly("reason", [](const SimulatedRun& r) { return r.run.reason; },
+                             "Why, for impossible and failed runs; '' otherwise.")
+      .def_property_readonly("sim_time", [](const SimulatedRun& r) { return r.run.sim_time; }, "[s]")
+      .def_property_readonly("wall_time", [](const SimulatedRun& r) { return r.run.wall_time; }, "[s]")
+      .def_property_readonly("pushes_attempted", [](const SimulatedRun& r) { return r.run.pushes_attempted; })
+      .def_property_readonly("pushes_succeeded", [](const SimulatedRun& r) { return r.run.pushes_succeeded; })
+      .def_property_readonly("replans", [](const SimulatedRun& r) { return r.run.replans; })
+      .def_property_readonly("collisions", [](const SimulatedRun& r) { return r.run.collisions; })
+      .def_property_readonly("scenario", [](const SimulatedRun& r) { return r.scenario; })
+      .def_property_readonly("objects", [](const SimulatedRun& r) { return to_python(behavior::run_to_json(r.run)["objects"]); },
+                             "One dict per object: id, final_position, removed, removed_at.")
+      .def_property_readonly("robot", [](const SimulatedRun& r) { return to_python(behavior::run_to_json(r.run)["robot"]); },
+                             "final_pose, path_length, time_outside.")
+      .def_property_readonly(
+          "times",
+          [](const SimulatedRun& r) {
+            py::array_t<double> times(static_cast<py::ssize_t>(r.run.trajectory.size()));
+            auto view = times.mutable_unchecked<1>();
+            for (std::size_t i = 0; i < r.run.trajectory.size(); ++i) {
+              view(static_cast<py::ssize_t>(i)) = r.run.trajectory[i].time;
+            }
+            return times;
+          },
+          "Times of the trajectory samples, an (N,) array [s].")
+      .def_property_readonly(
+          "trajectory",
+          [](const SimulatedRun& r) {
+            py::array_t<double> poses({static_cast<py::ssize_t>(r.run.trajectory.size()), static_cast<py::ssize_t>(3)});
+            auto view = poses.mutable_unchecked<2>();
+            for (std::size_t i = 0; i < r.run.trajectory.size(); ++i) {
+              const auto& pose = r.run.trajectory[i].pose;
+              const auto row = static_cast<py::ssize_t>(i);
+              view(row, 0) = pose.position.x();
+              view(row, 1) = pose.position.y();
+              view(row, 2) = pose.heading;
+            }
+            return poses;
+          },
+          "The robot's pose (x, y, heading) every step, an (N, 3) array [m, rad].")
+      .def("to_dict", [](const SimulatedRun& r) { return to_python(behavior::run_to_json(r.run)); },
+           "The run as the terraclean-run JSON document (without the trajectory).")
+      .def("to_json", [](const SimulatedRun& r) { return behavior::dump_run(r.run); })
+      .def(
+          "render",
+          [](const SimulatedRun& r, const py::object& path, int width_px) {
+            render::save_png(render::render_run(r.scenario, r.run, picture_options(width_px)), fspath(path));
+          },
+          "path"_a, "width"_a = 800, "Draw the final state and the robot's trajectory into a PNG.")
+      .def("png", &run_png, "width"_a = 800)
+      .def("_repr_png_", [](const SimulatedRun& r) { return run_png(r, 480); })
+      .def("summary", [](const SimulatedRun& r) { return r.scenario.name + ": " + behavior::summarize(r.run); })
+      .def("__repr__", [](const SimulatedRun& r) {
+        return "<Run '" + r.scenario.name + "': " + std::string(behavior::to_string(r.run.outcome)) + " after " +
+               std::to_string(r.run.sim_time) + " s>";
+      });
+
+  m.def(
+      "simulate",
+      [](const scenario::Scenario& s, const std::string& policy, std::uint64_t seed, double odometry_noise) {
+        if (policy != "primitive") {
+          throw py::value_error("policy must be 'primitive' (the paper's model), got '" + policy + "'");
+        }
+        if (!(odometry_noise >= 0.0 && odometry_noise < 1.0)) {
+          throw py::value_error("odometry_noise must be in [0, 1), got " + std::to_string(odometry_noise));
+        }
+        behavior::SimulateOptions options;
+        options.seed = seed;
+        options.odometry_noise = odometry_noise;
+        SimulatedRun result{s, {}};
+        {
+          py::gil_scoped_release release;
+          result.run = behavior::simulate(result.scenario, options);
+        }
+        return result;
+      },
+      "scenario"_a, py::kw_only(), "policy"_a = "primitive", "seed"_a = 0, "odometry_noise"_a = 0.0,
+      "Run the closed-loop executive (the paper's Algorithm 3 with C++ motion control) in the Box2D simulator "
+      "until the territory is clear, nothing can be pushed, or the scenario's time limit passes.");
+}
+
+}  // namespace terraclean::bindings
