@@ -30,6 +30,7 @@ def main() -> int:
     parser.add_argument("--seeds", type=int, default=200, help="scenarios to run (seeds 1..N)")
     parser.add_argument("--objects", type=int, default=8, help="objects per scenario")
     parser.add_argument("--territory", default="circle:0.9", help="territory spec, as for terraclean generate")
+    parser.add_argument("--time-limit", type=float, help="simulated seconds allowed (default: the scenario's, 120)")
     parser.add_argument("--json", metavar="FILE", help="also write the results as JSON")
     args = parser.parse_args()
 
@@ -40,6 +41,10 @@ def main() -> int:
         scenario = terraclean.generate(
             seed=seed, objects=args.objects, territory=args.territory, min_gap=0.22, boundary_gap=0.22
         )
+        if args.time_limit is not None:
+            document = scenario.to_dict()
+            document["time_limit"] = args.time_limit
+            scenario = terraclean.Scenario.from_dict(document)
         run = terraclean.simulate(scenario, seed=seed)
         sim_times.append(run.sim_time)
         wall_times.append(run.wall_time)

@@ -7,7 +7,7 @@ namespace terraclean::control {
 struct ControllerConfig {
   // Path following (pure pursuit).
   double lookahead = 0.08;            ///< Look-ahead distance along the path [m].
-  double cruise_speed = 0.25;         ///< Forward speed on the path [m/s], capped by the robot's max_speed.
+  double cruise_speed = 0.32;         ///< Forward speed on the path [m/s], capped by the robot's max_speed.
   double slow_down_distance = 0.12;   ///< Speed falls linearly to `approach_speed` over this distance to the goal [m].
   double approach_speed = 0.04;       ///< Speed near the goal [m/s].
   double goal_tolerance = 0.01;       ///< A path is done within this distance of its end [m].
@@ -16,7 +16,7 @@ struct ControllerConfig {
   double heading_tolerance = 0.03;    ///< Positioning is done within this heading error [rad].
   double heading_gain = 4.0;          ///< Turn rate per radian of heading error [1/s].
   // Pushing.
-  double push_speed = 0.15;           ///< Forward speed while pushing [m/s].
+  double push_speed = 0.2;            ///< Forward speed while pushing [m/s].
   double push_heading_gain = 3.0;     ///< Turn rate per radian of error towards the steering point [1/s].
   double push_axis_gain = 8.0;        ///< Steering per metre of lateral offset from the corridor axis [rad/m].
   double lateral_limit = 0.035;       ///< The object is lost when its centre strays this far from the bumper's centre line [m].
