@@ -162,12 +162,14 @@ RunResult Executive::run(Perception& perception, RobotDriver& driver, const RunP
           pusher->start({origin, u, target->radius, pushed_to});
           ++result.pushes_attempted;
           phase = Phase::push;
+          phase_began = view.time;
         }
       }
     } else if (phase == Phase::push) {
       const scenario::Object* target = find_object(view, push->object);
       wheels = pusher->update(view.robot, target->position);
-      if (pusher->finished()) {
+      // A push that takes this long is stuck (the robot blocked): a failure.
+      if (pusher->finished() || view.time - phase_began > config_.path_time_limit) {
         if (!on_territory(view, push->object)) {
           ++result.pushes_succeeded;
           phase = Phase::plan;

@@ -22,7 +22,7 @@ struct ExecutiveConfig {
   control::ControllerConfig control;
   std::size_t max_failures_per_object = 3;  ///< Failed pushes of one object before the run fails.
   double moved_tolerance = 0.015;           ///< An object that moved this far since planning is re-planned [m].
-  double path_time_limit = 30.0;            ///< Longest time to reach one start place before re-planning [s].
+  double path_time_limit = 30.0;            ///< Longest time to reach one start place, or to push, before re-planning [s].
   double max_time_outside = 5.0;            ///< The run fails after this long fully outside at a stretch [s].
 };
 
