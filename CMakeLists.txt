@@ -33,6 +33,7 @@ add_subdirectory(cpp/planning)
 add_subdirectory(cpp/sim)
 add_subdirectory(cpp/control)
 add_subdirectory(cpp/behavior)
+add_subdirectory(cpp/env)
 add_subdirectory(cpp/render)
 add_subdirectory(cpp/apps)
 

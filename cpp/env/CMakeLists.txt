@@ -1,0 +1,6 @@
+add_library(terraclean_env
+  src/env.cpp)
+add_library(terraclean::env ALIAS terraclean_env)
+target_include_directories(terraclean_env PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(terraclean_env PUBLIC terraclean::sim terraclean::scenario)
+terraclean_target_defaults(terraclean_env)
