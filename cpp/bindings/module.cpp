@@ -12,4 +12,5 @@ PYBIND11_MODULE(_core, module) {
   terraclean::bindings::bind_planning(module);
   terraclean::bindings::bind_grid_astar(module);
   terraclean::bindings::bind_behavior(module);
+  terraclean::bindings::bind_env(module);
 }

@@ -16,6 +16,8 @@ planner and pictures; this package is its Python face.
 
 from __future__ import annotations
 
+import gymnasium
+
 from terraclean import _core
 from terraclean._core import (
     GeneratorError,
@@ -34,6 +36,9 @@ from terraclean._errors import PreconditionError, Problem, ScenarioError
 from terraclean._generate import generate
 
 __version__: str = _core.__version__
+
+# Gymnasium environments: gymnasium.make("terraclean/TerritoryCleaning-v0").
+gymnasium.register(id="terraclean/TerritoryCleaning-v0", entry_point="terraclean.envs:TerritoryCleaningEnv")
 
 __all__ = [
     "GeneratorError",
