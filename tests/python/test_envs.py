@@ -97,3 +97,22 @@ def test_rgb_frames():
     frame = env.render()
     assert frame.dtype == np.uint8 and frame.ndim == 3 and frame.shape[2] == 3
     assert terraclean._core.encode_png(frame)[:4] == b"\x89PNG"
+
+
+def test_passes_stable_baselines3s_env_checker():
+    from stable_baselines3.common.env_checker import check_env as sb3_check_env
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        sb3_check_env(gymnasium.make(ENV_ID).unwrapped, warn=True)
+
+
+def test_ppo_trains_end_to_end():
+    """A smoke test of the tool chain, not a quality bar."""
+    from stable_baselines3 import PPO
+
+    env = gymnasium.make(ENV_ID)
+    model = PPO("MlpPolicy", env, n_steps=512, batch_size=128, n_epochs=2, seed=0, device="cpu", verbose=0)
+    model.learn(total_timesteps=2048)
+    action, _ = model.predict(env.reset(seed=0)[0], deterministic=True)
+    assert env.action_space.contains(action)
