@@ -23,3 +23,7 @@ terraclean_target_defaults(bench_behavior)
 add_executable(bench_sim bench_sim.cpp)
 target_link_libraries(bench_sim PRIVATE terraclean::sim benchmark::benchmark)
 terraclean_target_defaults(bench_sim)
+
+add_executable(bench_env bench_env.cpp)
+target_link_libraries(bench_env PRIVATE terraclean::env benchmark::benchmark)
+terraclean_target_defaults(bench_env)

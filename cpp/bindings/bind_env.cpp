@@ -6,6 +6,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <cmath>
 #include <opencv2/imgproc.hpp>
 #include <string>
 
@@ -75,10 +76,16 @@ void bind_env(py::module_& m) {
           "step",
           [](env::Env& e, const py::array_t<double, py::array::c_style | py::array::forcecast>& action) {
             if (action.ndim() != 1 || action.shape(0) != 2) {
-              throw py::value_error("action must have shape (2,): left and right wheel speeds in [-1, 1]");
+              throw py::value_error("action must have shape (2,) (left and right wheel speeds in [-1, 1]), got " +
+                                    std::to_string(action.ndim()) + " dimensions of " +
+                                    std::to_string(action.size()) + " values");
             }
             const double left = action.at(0);
             const double right = action.at(1);
+            if (!std::isfinite(left) || !std::isfinite(right)) {
+              throw py::value_error("action must be finite, got [" + std::to_string(left) + ", " +
+                                    std::to_string(right) + "]");
+            }
             env::StepResult result;
             {
               py::gil_scoped_release release;

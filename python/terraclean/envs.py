@@ -113,11 +113,7 @@ class TerritoryCleaningEnv(gymnasium.Env):
         return observation, {"removed": 0, "sim_time": 0.0}
 
     def step(self, action):
-        action = np.asarray(action, dtype=np.float64)
-        if action.shape != (2,):
-            raise ValueError(f"action must have shape (2,) (left and right wheel speeds), got shape {action.shape}")
-        if not np.all(np.isfinite(action)):
-            raise ValueError(f"action must be finite, got {action.tolist()}")
+        # The C++ side checks the shape and that the values are finite.
         observation, reward, terminated, truncated, removed, sim_time = self._core.step(action)
         if self.render_mode == "human":
             self.render()

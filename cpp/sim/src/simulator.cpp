@@ -160,6 +160,10 @@ Simulator::World::World(const scenario::Scenario& s, const SimOptions& o)
     throw std::invalid_argument("Simulator: physics.time_step must be > 0");
   }
   world.SetContactListener(this);
+  // Nothing here is static but the fixture-less ground, and no body is a
+  // bullet, so continuous collision (time of impact) has nothing to do:
+  // skipping it saves its sub-stepping and profiling timers every step.
+  world.SetContinuousPhysics(false);
 
   b2BodyDef ground_def;  // static, at the origin
   ground = world.CreateBody(&ground_def);
