@@ -18,6 +18,7 @@ add_library(terraclean_scenario
   src/number_text.cpp
   src/validate.cpp
   src/json_read.cpp
+  src/json_text.cpp
   src/json_write.cpp
   src/json_layout.cpp
   src/scenario_file.cpp

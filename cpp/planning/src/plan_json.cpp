@@ -20,6 +20,7 @@
 
 #include "terraclean/scenario/file_io.hpp"
 #include "terraclean/scenario/json_layout.hpp"
+#include "terraclean/scenario/json_text.hpp"
 #include "terraclean/scenario/problem.hpp"
 
 namespace terraclean::planning {
@@ -67,9 +68,6 @@ Json push_json(const Push& push, const std::string& path) {
 
 /// The longest value text quoted in a problem [characters].
 constexpr std::size_t kValueTextLimit = 60;
-/// Deeper documents are refused while parsing: a plan needs 5 levels, and
-/// walking a very deep value would exhaust the stack.
-constexpr int kMaxNesting = 64;
 
 /// Appends `value` on one line to `out`, stopping once `out` is longer than
 /// kValueTextLimit (so the recursion is as shallow as the text is short).
@@ -335,42 +333,6 @@ class Reader {
   }
 };
 
-/// 1-based line and column of the 1-based byte offset `byte` (as nlohmann counts).
-std::pair<std::size_t, std::size_t> line_and_column(std::string_view text, std::size_t byte) {
-  std::size_t line = 1;
-  std::size_t column = 1;
-  const std::size_t end = std::min(text.size(), byte > 0 ? byte - 1 : 0);
-  for (std::size_t i = 0; i < end; ++i) {
-    if (text[i] == '\n') {
-      ++line;
-      column = 1;
-    } else {
-      ++column;
-    }
-  }
-  return {line, column};
-}
-
-std::string position_text(std::string_view text, std::size_t byte) {
-  const auto [line, column] = line_and_column(text, byte);
-  return "line " + std::to_string(line) + ", column " + std::to_string(column);
-}
-
-/// nlohmann's error text without its "[json.exception.KIND.N] " tag and, for
-/// parse errors, without its own "parse error at line L, column C: ".
-std::string parse_error_reason(const std::string& what) {
-  std::string reason = what;
-  if (const std::size_t tag_end = reason.find("] "); reason.starts_with("[json.exception") && tag_end != std::string::npos) {
-    reason = reason.substr(tag_end + 2);
-  }
-  if (reason.starts_with("parse error")) {
-    if (const std::size_t colon = reason.find(": "); colon != std::string::npos) reason = reason.substr(colon + 2);
-  }
-  return reason;
-}
-
-struct TooDeep {};
-
 }  // namespace
 
 Json plan_to_json(const Plan& plan) {
@@ -421,36 +383,7 @@ Plan plan_from_json(const Json& document, const std::string& source) {
 }
 
 Plan parse_plan(std::string_view text, const std::string& source) {
-  Json document;
-  const Json::parser_callback_t limit_depth = [](int depth, Json::parse_event_t, Json&) {
-    if (depth > kMaxNesting) throw TooDeep{};
-    return true;
-  };
-  try {
-    document = Json::parse(text.begin(), text.end(), limit_depth);
-  } catch (const TooDeep&) {
-    throw ScenarioError(source,
-                        {{"", "malformed JSON: nested deeper than " + std::to_string(kMaxNesting) + " levels", ""}});
-  } catch (const Json::parse_error& error) {
-    throw ScenarioError(source,
-                        {{position_text(text, error.byte), "malformed JSON: " + parse_error_reason(error.what()), ""}});
-  } catch (const Json::out_of_range& error) {
-    // A number beyond the range of a double, e.g. 1e999: nlohmann names the
-    // token between quotes but not its place, so find the token in the text.
-    const std::string what = error.what();
-    const std::size_t open = what.find('\'');
-    const std::size_t close = what.rfind('\'');
-    std::string where;
-    if (open != std::string::npos && close > open) {
-      const std::size_t at = text.find(std::string_view(what).substr(open + 1, close - open - 1));
-      if (at != std::string_view::npos) where = position_text(text, at + 1);
-    }
-    throw ScenarioError(
-        source, {{where, "malformed JSON: " + parse_error_reason(what) + " (a number must be a finite double)", ""}});
-  } catch (const Json::exception& error) {
-    throw ScenarioError(source, {{"", "malformed JSON: " + parse_error_reason(error.what()), ""}});
-  }
-  return plan_from_json(document, source);
+  return plan_from_json(scenario::parse_json_text(text, source), source);
 }
 
 Plan load_plan(const std::string& path) { return parse_plan(scenario::read_file(path), path); }

@@ -11,6 +11,7 @@
 #include "number_text.hpp"
 #include "terraclean/geometry/polygon.hpp"
 #include "terraclean/scenario/json.hpp"
+#include "terraclean/scenario/json_text.hpp"
 #include "validation_rules.hpp"
 
 namespace terraclean::scenario {
@@ -311,37 +312,6 @@ class Reader {
   }
 };
 
-/// 1-based line and column of byte offset `byte` (1-based, as nlohmann counts).
-std::pair<std::size_t, std::size_t> line_and_column(std::string_view text, std::size_t byte) {
-  std::size_t line = 1;
-  std::size_t column = 1;
-  const std::size_t end = std::min(text.size(), byte > 0 ? byte - 1 : 0);
-  for (std::size_t i = 0; i < end; ++i) {
-    if (text[i] == '\n') {
-      ++line;
-      column = 1;
-    } else {
-      ++column;
-    }
-  }
-  return {line, column};
-}
-
-/// nlohmann's error text without its "[json.exception.KIND.N] " tag and, for
-/// parse errors, without its own "parse error at line L, column C: ".
-std::string parse_error_reason(const std::string& what) {
-  std::string reason = what;
-  if (const std::size_t tag_end = reason.find("] "); reason.starts_with("[json.exception") && tag_end != std::string::npos) {
-    reason = reason.substr(tag_end + 2);
-  }
-  if (reason.starts_with("parse error")) {
-    if (const std::size_t colon = reason.find(": "); colon != std::string::npos) {
-      reason = reason.substr(colon + 2);
-    }
-  }
-  return reason;
-}
-
 }  // namespace
 
 Scenario scenario_from_json(const Json& document, const std::string& source) {
@@ -371,50 +341,8 @@ Scenario scenario_from_json(const Json& document, const std::string& source) {
   return scenario;
 }
 
-/// Deeper documents are refused while parsing: a scenario needs 4 levels, and
-/// printing or walking a very deep value would exhaust the stack.
-constexpr int kMaxNesting = 64;
-
-struct TooDeep {};
-
 Scenario parse_scenario(std::string_view text, const std::string& source) {
-  Json document;
-  const Json::parser_callback_t limit_depth = [](int depth, Json::parse_event_t, Json&) {
-    if (depth > kMaxNesting) {
-      throw TooDeep{};
-    }
-    return true;
-  };
-  try {
-    document = Json::parse(text.begin(), text.end(), limit_depth);
-  } catch (const TooDeep&) {
-    throw ScenarioError(source, {{"", "malformed JSON: nested deeper than " + std::to_string(kMaxNesting) +
-                                          " levels", ""}});
-  } catch (const Json::parse_error& error) {
-    const auto [line, column] = line_and_column(text, error.byte);
-    throw ScenarioError(source, {{"line " + std::to_string(line) + ", column " + std::to_string(column),
-                                  "malformed JSON: " + parse_error_reason(error.what()),
-                                  ""}});
-  } catch (const Json::out_of_range& error) {
-    // A number beyond the range of a double, e.g. 1e999: nlohmann names the
-    // token but not its place, so find the token in the text.
-    const std::string what = error.what();
-    const std::size_t open = what.find('\'');
-    const std::size_t close = what.rfind('\'');
-    std::string where;
-    if (open != std::string::npos && close > open) {
-      const std::size_t at = text.find(std::string_view(what).substr(open + 1, close - open - 1));
-      if (at != std::string_view::npos) {
-        const auto [line, column] = line_and_column(text, at + 1);
-        where = "line " + std::to_string(line) + ", column " + std::to_string(column);
-      }
-    }
-    throw ScenarioError(source, {{where, "malformed JSON: " + parse_error_reason(what) +
-                                             " (a number must be a finite double)", ""}});
-  } catch (const Json::exception& error) {
-    throw ScenarioError(source, {{"", "malformed JSON: " + parse_error_reason(error.what()), ""}});
-  }
-  return scenario_from_json(document, source);
+  return scenario_from_json(parse_json_text(text, source), source);
 }
 
 }  // namespace terraclean::scenario
