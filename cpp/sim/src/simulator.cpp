@@ -62,20 +62,9 @@ double mean_radius_of_rectangle(double w, double h) {
   return sum / (n * n);
 }
 
-/// Projection interval of points on an axis.
-template <std::size_t N>
-std::pair<double, double> project(const std::array<Vec2, N>& points, const Vec2& axis) {
-  double lo = std::numeric_limits<double>::infinity();
-  double hi = -lo;
-  for (const Vec2& p : points) {
-    const double d = p.dot(axis);
-    lo = std::min(lo, d);
-    hi = std::max(hi, d);
-  }
-  return {lo, hi};
-}
-
-std::pair<double, double> project(const std::vector<Vec2>& points, const Vec2& axis) {
+/// Projection interval of points (any range of Vec2) on an axis.
+template <typename Points>
+std::pair<double, double> project(const Points& points, const Vec2& axis) {
   double lo = std::numeric_limits<double>::infinity();
   double hi = -lo;
   for (const Vec2& p : points) {
