@@ -153,6 +153,22 @@ class Planner::Session {
 
   std::size_t alive_count() const { return alive_objects().size(); }
 
+  CandidateResult examine(const Candidate& candidate) {
+    if (candidate.object_index >= discs_.size()) {
+      throw std::out_of_range("candidate object index " + std::to_string(candidate.object_index) +
+                              " is outside the world's " + std::to_string(discs_.size()) + " objects");
+    }
+    CandidateResult result;
+    const std::size_t i = candidate.object_index;
+    if (index_.alive(i)) {
+      const double minimal = minimal_corridor_heading(*territory_, discs_[i].center);
+      // Pushes report their rotation in [-pi, pi].
+      const double rotation = std::remainder(candidate.rotation, 2.0 * std::numbers::pi);
+      result.push = try_candidate(i, minimal, rotation, result.failure);
+    }
+    return result;
+  }
+
  private:
   std::vector<std::size_t> alive_objects() const {
     std::vector<std::size_t> alive;
@@ -284,6 +300,17 @@ Decision Planner::next_push(const World& world, const scenario::Robot& robot) {
   session_->check_preconditions();
   bool stopped = false;
   return session_->decide({}, stopped);
+}
+
+std::vector<CandidateResult> Planner::examine(const World& world, const scenario::Robot& robot,
+                                              std::span<const Candidate> candidates) {
+  session_->reset(world, robot);
+  std::vector<CandidateResult> results;
+  results.reserve(candidates.size());
+  for (const Candidate& candidate : candidates) {
+    results.push_back(session_->examine(candidate));
+  }
+  return results;
 }
 
 Plan Planner::plan_all(const scenario::Scenario& scenario, const StopRequest& stop) {

@@ -55,6 +55,21 @@ struct Decision {
   std::size_t astar_expansions = 0;    ///< A* cells expanded.
 };
 
+/// One candidate push: object `object_index` of World::objects along its
+/// minimal corridor T_min turned by `rotation` [rad, counter-clockwise].
+struct Candidate {
+  std::size_t object_index = 0;
+  double rotation = 0.0;
+};
+
+/// What a candidate came to: the push when Conditions 1-3 hold, otherwise
+/// the first condition that failed (no_clear_corridor for an object already
+/// outside the territory).
+struct CandidateResult {
+  std::optional<Push> push;
+  FailureReason failure = FailureReason::no_clear_corridor;
+};
+
 /// Thrown by Algorithms 1 and 2 when their precondition does not hold.
 class PreconditionError : public std::runtime_error {
  public:
@@ -89,6 +104,13 @@ class Planner {
   /// The next push for a robot at `robot.pose` in `world` (step 1 to 12 of
   /// Algorithm 3, once). Throws PreconditionError for Algorithms 1 and 2.
   Decision next_push(const World& world, const scenario::Robot& robot);
+
+  /// Checks each candidate for a robot at `robot.pose` in `world`, as the
+  /// rotating search would (whatever the algorithm), sharing one occupancy
+  /// grid between them. Throws std::out_of_range for an object index
+  /// outside World::objects.
+  std::vector<CandidateResult> examine(const World& world, const scenario::Robot& robot,
+                                       std::span<const Candidate> candidates);
 
   /// Plans the whole scenario with the kinematic push model: after each push
   /// the object is gone and the robot stands at the push's robot_final.
