@@ -1,5 +1,6 @@
 add_library(terraclean_behavior
   src/run.cpp
+  src/push_skill.cpp
   src/executive.cpp
   src/sim_link.cpp
   src/run_json.cpp)

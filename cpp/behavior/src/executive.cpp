@@ -1,37 +1,10 @@
 #include "terraclean/behavior/executive.hpp"
 
 #include <algorithm>
-#include <chrono>
-#include <map>
-#include <optional>
-#include <string>
-
-#include "terraclean/control/path_follower.hpp"
-#include "terraclean/control/positioner.hpp"
-#include "terraclean/control/push_controller.hpp"
-#include "terraclean/geometry/convex_region.hpp"
-#include "terraclean/planning/corridor.hpp"
 
 namespace terraclean::behavior {
 
 namespace {
-
-enum class Phase { plan, approach, position, push, recover };
-
-const scenario::Object* find_object(const WorldView& view, const std::string& id) {
-  for (const auto* list : {&view.objects, &view.gone}) {
-    for (const auto& object : *list) {
-      if (object.id == id) {
-        return &object;
-      }
-    }
-  }
-  return nullptr;
-}
-
-bool on_territory(const WorldView& view, const std::string& id) {
-  return std::any_of(view.objects.begin(), view.objects.end(), [&](const auto& o) { return o.id == id; });
-}
 
 /// True if the robot's circumscribed circle at `pose` is a place the planner
 /// can start a path from: inside the territory and clear of every object.
@@ -53,145 +26,134 @@ std::string describe_failures(const planning::Decision& decision) {
   return text;
 }
 
+/// How long the robot backs away when planning needs its circle clear [s].
+constexpr double kRecoverTime = 0.5;
+
 }  // namespace
 
 Executive::Executive(const scenario::Scenario& scenario, const ExecutiveConfig& config)
-    : scenario_(scenario), config_(config) {}
+    : scenario_(scenario), config_(config), planner_(config.planner), skill_(scenario.robot, config.skill()) {}
 
-RunResult Executive::run(Perception& perception, RobotDriver& driver, const RunProgress& progress) {
-  RunResult result;
-  planning::Planner planner(config_.planner);
-  control::PathFollower follower(config_.control, scenario_.robot);
-  control::Positioner positioner(config_.control, scenario_.robot);
-  std::optional<control::PushController> pusher;
+void Executive::begin(const WorldView& view) {
+  result_ = {};
+  result_.trajectory.push_back({view.time, view.robot});
+  phase_ = Phase::plan;
+  failures_.clear();
+  recoveries_ = 0;
+  last_pose_ = view.robot;
+}
 
-  Phase phase = Phase::plan;
-  std::optional<planning::Push> push;
-  std::map<std::string, Vec2> planned_at;  // where each object was when the push was planned
-  std::map<std::string, std::size_t> failures;
-  double phase_began = 0.0;
-  int recoveries = 0;
+void Executive::finish(RunOutcome outcome, std::string reason, const WorldView& view) {
+  result_.outcome = outcome;
+  result_.reason = std::move(reason);
+  result_.sim_time = view.time;
+  result_.final_pose = view.robot;
+  phase_ = Phase::done;
+}
 
-  WorldView view = perception.observe();
-  result.trajectory.push_back({view.time, view.robot});
-  const auto finish = [&](RunOutcome outcome, std::string reason) {
-    result.outcome = outcome;
-    result.reason = std::move(reason);
-  };
-  const auto replan = [&] {
-    ++result.replans;
-    phase = Phase::plan;
-  };
-  const auto moved_since_planning = [&] {
-    return std::any_of(view.objects.begin(), view.objects.end(), [&](const scenario::Object& object) {
-      const auto it = planned_at.find(object.id);
-      return it != planned_at.end() && (object.position - it->second).norm() > config_.moved_tolerance;
-    });
-  };
-
+std::optional<control::WheelSpeeds> Executive::tick(const WorldView& view) {
+  if (phase_ == Phase::done) {
+    return std::nullopt;
+  }
+  if (result_.trajectory.back().time != view.time) {
+    result_.path_length += (view.robot.position - last_pose_.position).norm();
+    result_.trajectory.push_back({view.time, view.robot});
+    last_pose_ = view.robot;
+  }
+  result_.sim_time = view.time;
+  result_.final_pose = view.robot;
+  if (view.time >= scenario_.time_limit) {
+    finish(RunOutcome::timeout, "", view);
+    return std::nullopt;
+  }
+  if (view.outside_for > config_.max_time_outside) {
+    finish(RunOutcome::failed,
+           "the robot was fully outside the territory for more than " + std::to_string(config_.max_time_outside) +
+               " s",
+           view);
+    return std::nullopt;
+  }
   for (;;) {
-    if (view.time >= scenario_.time_limit || (progress && !progress(view.time))) {
-      finish(RunOutcome::timeout, "");
-      break;
-    }
-    if (view.outside_for > config_.max_time_outside) {
-      finish(RunOutcome::failed, "the robot was fully outside the territory for more than " +
-                                     std::to_string(config_.max_time_outside) + " s");
-      break;
-    }
-    control::WheelSpeeds wheels;
-    if (phase == Phase::plan) {
+    if (phase_ == Phase::plan) {
       if (view.objects.empty()) {
-        finish(RunOutcome::cleared, "");
-        break;
+        finish(RunOutcome::cleared, "", view);
+        return std::nullopt;
       }
       scenario::Robot robot = scenario_.robot;
       robot.pose = view.robot;
       const planning::Decision decision =
-          planner.next_push(planning::World{scenario_.territory, view.objects}, robot);
+          planner_.next_push(planning::World{scenario_.territory, view.objects}, robot);
       if (!decision.push) {
-        if (!valid_start(scenario_, view) && recoveries < 3) {
+        if (!valid_start(scenario_, view) && recoveries_ < 3) {
           // Planning needs the robot's circle clear; back away and try again.
-          ++recoveries;
-          phase = Phase::recover;
-          phase_began = view.time;
+          ++recoveries_;
+          phase_ = Phase::recover;
+          recover_began_ = view.time;
           continue;
         }
-        finish(RunOutcome::impossible, describe_failures(decision));
-        break;
+        finish(RunOutcome::impossible, describe_failures(decision), view);
+        return std::nullopt;
       }
-      push = decision.push;
-      planned_at.clear();
-      for (const auto& object : view.objects) {
-        planned_at[object.id] = object.position;
-      }
-      follower.start(push->path);
-      phase = Phase::approach;
-      phase_began = view.time;
+      skill_.start(*decision.push, view);
+      counted_push_ = false;
+      phase_ = Phase::skill;
       continue;
     }
-    if (phase == Phase::recover) {
-      if (view.time - phase_began >= 0.5) {
-        phase = Phase::plan;
+    if (phase_ == Phase::recover) {
+      if (view.time - recover_began_ >= kRecoverTime) {
+        phase_ = Phase::plan;
         continue;
       }
-      wheels = {-config_.control.back_off_speed, -config_.control.back_off_speed};
-    } else if (phase == Phase::approach || phase == Phase::position) {
-      if (moved_since_planning() || view.time - phase_began > config_.path_time_limit) {
-        replan();
-        continue;
-      }
-      if (phase == Phase::approach) {
-        wheels = follower.update(view.robot);
-        if (follower.done()) {
-          positioner.start(push->direction);
-          phase = Phase::position;
-        }
-      } else {
-        wheels = positioner.update(view.robot);
-        if (positioner.done()) {
-          const scenario::Object* target = find_object(view, push->object);
-          const Vec2 u = geometry::unit_vector(push->direction);
-          const Vec2 origin = target->position;
-          const double pushed_to = (push->object_final - origin).dot(u) - target->radius - 0.5 * scenario_.robot.footprint.length;
-          // Back up at least as far as the plan's robot_final, so that the
-          // robot's circle is inside again for the next path.
-          control::ControllerConfig config = config_.control;
-          config.back_off_distance = std::max(config.back_off_distance, pushed_to - (push->robot_final - origin).dot(u) + 0.01);
-          pusher.emplace(config, scenario_.robot);
-          pusher->start({origin, u, target->radius, pushed_to});
-          ++result.pushes_attempted;
-          phase = Phase::push;
-          phase_began = view.time;
-        }
-      }
-    } else if (phase == Phase::push) {
-      const scenario::Object* target = find_object(view, push->object);
-      wheels = pusher->update(view.robot, target->position);
-      // A push that takes this long is stuck (the robot blocked): a failure.
-      if (pusher->finished() || view.time - phase_began > config_.path_time_limit) {
-        if (!on_territory(view, push->object)) {
-          ++result.pushes_succeeded;
-          phase = Phase::plan;
-        } else if (++failures[push->object] >= config_.max_failures_per_object) {
-          finish(RunOutcome::failed, "pushing " + push->object + " failed " + std::to_string(failures[push->object]) +
-                                         " times");
-          break;
-        } else {
-          replan();
-        }
-        continue;
-      }
+      return control::WheelSpeeds{-config_.control.back_off_speed, -config_.control.back_off_speed};
     }
-    const Vec2 before = view.robot.position;
-    driver.drive(wheels);
-    view = perception.observe();
-    result.path_length += (view.robot.position - before).norm();
-    result.trajectory.push_back({view.time, view.robot});
+    // Phase::skill
+    const std::optional<control::WheelSpeeds> wheels = skill_.update(view);
+    if (skill_.pushing() && !counted_push_) {
+      ++result_.pushes_attempted;
+      counted_push_ = true;
+    }
+    if (wheels) {
+      return wheels;
+    }
+    const std::string object = skill_.push().object;
+    switch (skill_.status()) {
+      case SkillStatus::succeeded:
+        ++result_.pushes_succeeded;
+        phase_ = Phase::plan;
+        break;
+      case SkillStatus::push_failed:
+        if (++failures_[object] >= config_.max_failures_per_object) {
+          finish(RunOutcome::failed, "pushing " + object + " failed " + std::to_string(failures_[object]) + " times",
+                 view);
+          return std::nullopt;
+        }
+        ++result_.replans;
+        phase_ = Phase::plan;
+        break;
+      default:  // objects moved, or the approach took too long: plan again
+        ++result_.replans;
+        phase_ = Phase::plan;
+        break;
+    }
   }
-  result.sim_time = view.time;
-  result.final_pose = view.robot;
-  return result;
+}
+
+RunResult Executive::run(Perception& perception, RobotDriver& driver, const RunProgress& progress) {
+  WorldView view = perception.observe();
+  begin(view);
+  for (;;) {
+    if (progress && !progress(view.time)) {
+      finish(RunOutcome::timeout, "", view);
+      break;
+    }
+    const std::optional<control::WheelSpeeds> wheels = tick(view);
+    if (!wheels) {
+      break;
+    }
+    driver.drive(*wheels);
+    view = perception.observe();
+  }
+  return result_;
 }
 
 }  // namespace terraclean::behavior

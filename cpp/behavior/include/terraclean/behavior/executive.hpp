@@ -7,8 +7,12 @@
 
 #include <cstddef>
 #include <functional>
+#include <map>
+#include <optional>
+#include <string>
 
 #include "terraclean/behavior/perception.hpp"
+#include "terraclean/behavior/push_skill.hpp"
 #include "terraclean/behavior/robot_driver.hpp"
 #include "terraclean/behavior/run.hpp"
 #include "terraclean/control/controller_config.hpp"
@@ -24,14 +28,21 @@ struct ExecutiveConfig {
   double moved_tolerance = 0.015;           ///< An object that moved this far since planning is re-planned [m].
   double path_time_limit = 30.0;            ///< Longest time to reach one start place, or to push, before re-planning [s].
   double max_time_outside = 5.0;            ///< The run fails after this long fully outside at a stretch [s].
+
+  /// The push skill's settings from these.
+  PushSkillConfig skill() const { return {control, moved_tolerance, path_time_limit}; }
 };
 
 /// Called now and then with the simulated time [s], so that long runs can
 /// show progress. Returning false stops the run (outcome timeout).
 using RunProgress = std::function<bool(double time)>;
 
+/// The loop is a state machine ticked once per control period, so that it
+/// can also run inside someone else's loop (a Gymnasium policy): begin(),
+/// then tick() with each new observation until it returns nullopt.
 class Executive {
  public:
+  /// `scenario` gives the territory and the robot, and must outlive the executive.
   Executive(const scenario::Scenario& scenario, const ExecutiveConfig& config = {});
 
   /// Runs until the territory is clear, nothing can be pushed, the time
@@ -41,9 +52,29 @@ class Executive {
   /// outside, collisions).
   RunResult run(Perception& perception, RobotDriver& driver, const RunProgress& progress = {});
 
+  /// Starts a run from the observation `view`.
+  void begin(const WorldView& view);
+  /// One control period: the wheel speeds [m/s] to drive until the next
+  /// observation, or nullopt when the run has ended (see result()).
+  std::optional<control::WheelSpeeds> tick(const WorldView& view);
+  /// The run so far; its outcome is final once tick() returned nullopt.
+  const RunResult& result() const { return result_; }
+
  private:
+  enum class Phase { plan, recover, skill, done };
+  void finish(RunOutcome outcome, std::string reason, const WorldView& view);
+
   const scenario::Scenario& scenario_;
   ExecutiveConfig config_;
+  planning::Planner planner_;
+  PushSkill skill_;
+  RunResult result_;
+  Phase phase_ = Phase::done;
+  std::map<std::string, std::size_t> failures_;
+  double recover_began_ = 0.0;
+  int recoveries_ = 0;
+  bool counted_push_ = false;
+  scenario::Pose last_pose_;
 };
 
 }  // namespace terraclean::behavior
