@@ -54,7 +54,10 @@ TEST(Env, GeneratedEpisodesDependOnTheSeed) {
 TEST(Env, PushingACanOutIsRewardedAndEndsTheEpisode) {
   // One can straight ahead of the robot, close to the line.
   const auto scenario = test::make_scenario(ConvexRegion::circle({0, 0}, 0.5), 0.1, 0.0, {{"can", 0.32, 0.0}});
-  Env env({{scenario}, std::nullopt}, {});
+  EnvConfig config;
+  config.start_heading_jitter = 0.0;
+  config.start_position_jitter = 0.0;
+  Env env({{scenario}, std::nullopt}, config);
   env.reset(0);
   double total = 0.0;
   StepResult result;
@@ -65,6 +68,30 @@ TEST(Env, PushingACanOutIsRewardedAndEndsTheEpisode) {
   EXPECT_TRUE(result.terminated);
   EXPECT_EQ(result.removed, 1u);
   EXPECT_GT(total, 10.0);  // +1 for the can, +10 when clear, minus a little time
+}
+
+TEST(Env, TheSeedJittersTheStartPose) {
+  const auto scenario = scenario::load_scenario("kegelring");
+  Env env({{scenario}, std::nullopt}, {});
+  env.reset(1);
+  const scenario::Pose first = env.simulator().robot().pose;
+  env.reset(2);
+  const scenario::Pose second = env.simulator().robot().pose;
+  EXPECT_NE(first.heading, second.heading);
+  for (const auto& pose : {first, second}) {
+    EXPECT_LE((pose.position - scenario.robot.pose.position).norm(), 0.02 + 1e-12);
+  }
+  env.reset(1);
+  EXPECT_EQ(env.simulator().robot().pose.heading, first.heading);
+
+  EnvConfig still;
+  still.start_heading_jitter = 0.0;
+  still.start_position_jitter = 0.0;
+  Env fixed({{scenario}, std::nullopt}, still);
+  fixed.reset(5);
+  // Box2D keeps poses in single precision.
+  EXPECT_LT((fixed.simulator().robot().pose.position - scenario.robot.pose.position).norm(), 1e-6);
+  EXPECT_NEAR(fixed.simulator().robot().pose.heading, scenario.robot.pose.heading, 1e-6);
 }
 
 TEST(Env, TimeLimitTruncates) {
@@ -87,6 +114,15 @@ TEST(Env, BadSettingsAreNamed) {
   EnvConfig config;
   config.control_period = 0.0;
   EXPECT_THROW(Env(kegelring(), config), std::invalid_argument);
+  EnvConfig no_bins;
+  no_bins.direction_bins = 0;
+  EXPECT_THROW(Env(kegelring(), no_bins), std::invalid_argument);
+  EnvConfig tiny_image;
+  tiny_image.image_width = 8;
+  EXPECT_THROW(Env(kegelring(), tiny_image), std::invalid_argument);
+  EnvConfig negative_jitter;
+  negative_jitter.start_position_jitter = -1.0;
+  EXPECT_THROW(Env(kegelring(), negative_jitter), std::invalid_argument);
   Env env(kegelring(), {});
   EXPECT_THROW(env.step(0.0, 0.0), std::logic_error);
 }

@@ -1,7 +1,10 @@
 #include "terraclean/env/env.hpp"
 
+#include "macro.hpp"
+
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <stdexcept>
 
 #include "terraclean/scenario/rng.hpp"
@@ -59,7 +62,24 @@ Env::Env(ScenarioSource source, const EnvConfig& config) : source_(std::move(sou
   if (config_.object_slots == 0 || config_.object_slots > 1024) {
     throw std::invalid_argument("object_slots must be in [1, 1024], got " + std::to_string(config_.object_slots));
   }
+  for (const auto& [name, jitter] :
+       {std::pair{"start_heading_jitter", config_.start_heading_jitter}, {"start_position_jitter", config_.start_position_jitter}}) {
+    if (!(jitter >= 0.0) || !std::isfinite(jitter)) {
+      throw std::invalid_argument(std::string(name) + " must be a finite number >= 0, got " + std::to_string(jitter));
+    }
+  }
+  if (config_.direction_bins == 0 || config_.direction_bins > 360) {
+    throw std::invalid_argument("direction_bins must be in [1, 360], got " + std::to_string(config_.direction_bins));
+  }
+  for (const auto& [name, size] : {std::pair{"image_width", config_.image_width}, {"image_height", config_.image_height}}) {
+    if (size < 16 || size > 4096) {
+      throw std::invalid_argument(std::string(name) + " must be in [16, 4096] pixels, got " + std::to_string(size));
+    }
+  }
   layout_ = make_layout(config_.object_slots);
+  if (config_.action_mode == ActionMode::macro) {
+    macro_ = std::make_unique<Macro>(config_);  // checks the planner settings
+  }
 }
 
 Env::~Env() = default;
@@ -81,14 +101,15 @@ const sim::Simulator& Env::simulator() const {
 }
 
 std::vector<float> Env::reset(std::uint64_t seed) {
+  scenario::Rng rng(seed);
   if (source_.generator) {
     scenario::GeneratorOptions options = *source_.generator;
     options.seed = seed;
     scenario_ = scenario::generate(options);
   } else {
-    scenario::Rng pick(seed);
-    scenario_ = source_.scenarios[pick.below(source_.scenarios.size())];
+    scenario_ = source_.scenarios[rng.below(source_.scenarios.size())];
   }
+  jitter_start(rng);
   sim::SimOptions options;
   options.seed = seed;
   simulator_ = std::make_unique<sim::Simulator>(*scenario_, options);
@@ -100,9 +121,28 @@ std::vector<float> Env::reset(std::uint64_t seed) {
   return observe();
 }
 
+void Env::jitter_start(scenario::Rng& rng) {
+  scenario::Pose& pose = scenario_->robot.pose;
+  pose.heading = std::remainder(pose.heading + config_.start_heading_jitter * rng.uniform(-1.0, 1.0),
+                                2.0 * std::numbers::pi);
+  const double angle = rng.uniform(0.0, 2.0 * std::numbers::pi);
+  const double distance = config_.start_position_jitter * std::sqrt(rng.uniform());
+  const Vec2 moved = pose.position + distance * Vec2(std::cos(angle), std::sin(angle));
+  const double radius = scenario_->robot.circumradius();
+  const bool clear = std::none_of(scenario_->objects.begin(), scenario_->objects.end(), [&](const auto& object) {
+    return (object.position - moved).norm() < object.radius + radius;
+  });
+  if (clear && scenario_->territory.contains_disc({moved, radius})) {
+    pose.position = moved;
+  }
+}
+
 std::size_t Env::count_outside() const { return static_cast<std::size_t>(std::count(outside_.begin(), outside_.end(), true)); }
 
 StepResult Env::step(double left, double right) {
+  if (config_.action_mode != ActionMode::velocity) {
+    throw std::logic_error("step(left, right) needs action_mode velocity; this environment is in macro mode");
+  }
   if (!simulator_) {
     throw std::logic_error("reset() must be called before step()");
   }
@@ -117,6 +157,12 @@ StepResult Env::step(double left, double right) {
       outside_time += simulator_->time_step();
     }
   }
+  result.physics_steps = static_cast<std::size_t>(substeps_);
+  score(result, substeps_ * simulator_->time_step(), outside_time);
+  return result;
+}
+
+void Env::score(StepResult& result, double elapsed, double outside_time) {
   const auto& states = simulator_->objects();
   for (std::size_t i = 0; i < states.size(); ++i) {
     const bool out = scenario_->territory.disc_outside({states[i].position, scenario_->objects[i].radius});
@@ -127,7 +173,6 @@ StepResult Env::step(double left, double right) {
     }
     outside_[i] = out;
   }
-  const double elapsed = substeps_ * simulator_->time_step();
   result.reward -= config_.time_cost * elapsed + config_.outside_cost * outside_time;
   result.removed = count_outside();
   result.terminated = result.removed == outside_.size();
@@ -137,7 +182,6 @@ StepResult Env::step(double left, double right) {
   result.sim_time = simulator_->time();
   result.truncated = !result.terminated && result.sim_time >= scenario_->time_limit - 1e-9;
   result.observation = observe();
-  return result;
 }
 
 std::vector<float> Env::observe() const {

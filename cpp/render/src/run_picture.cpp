@@ -26,7 +26,9 @@ Canvas draw_state(const scenario::Scenario& scenario, const std::vector<Vec2>& o
   canvas.polyline(trajectory, kTrajectory, thickness);
   // Below the title, clear of the scale bar.
   const double height = std::max(10.0, options.width_px / 40.0);
-  canvas.text_px({10, static_cast<int>(3.2 * height) + 10}, caption, kCaption, height);
+  if (options.caption) {
+    canvas.text_px({10, static_cast<int>(3.2 * height) + 10}, caption, kCaption, height);
+  }
   return canvas;
 }
 

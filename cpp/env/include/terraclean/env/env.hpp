@@ -1,7 +1,9 @@
 #pragma once
 /// A reinforcement-learning environment over the simulator, in C++ (no
-/// Python here): reset(seed) and step(action), in the `velocity` action mode
-/// — normalised left and right wheel speeds held for one control period.
+/// Python here): reset(seed) and step(action), in two action modes:
+/// `velocity` (normalised left and right wheel speeds held for one control
+/// period) and `macro` (push object slot k along direction bin j: the
+/// executive's whole push skill in one step).
 
 #include <cstddef>
 #include <cstdint>
@@ -10,7 +12,9 @@
 #include <string>
 #include <vector>
 
+#include "terraclean/behavior/executive.hpp"
 #include "terraclean/scenario/generator.hpp"
+#include "terraclean/scenario/rng.hpp"
 #include "terraclean/scenario/scenario.hpp"
 #include "terraclean/sim/simulator.hpp"
 
@@ -23,8 +27,15 @@ struct ScenarioSource {
   std::optional<scenario::GeneratorOptions> generator;
 };
 
+/// What an action is.
+enum class ActionMode {
+  velocity,  ///< Box(2): left and right wheel speeds in [-1, 1].
+  macro,     ///< Discrete(K D): push object slot k = a / D along direction bin j = a % D.
+};
+
 /// Episode settings. Rewards are per event; see Env.
 struct EnvConfig {
+  ActionMode action_mode = ActionMode::velocity;
   double control_period = 0.1;      ///< Simulated time of one step [s], a whole number of physics steps.
   std::size_t object_slots = 16;    ///< K: object slots in the observation; extra objects are not observed.
   double removal_reward = 1.0;      ///< For each object that leaves the territory.
@@ -32,6 +43,19 @@ struct EnvConfig {
   double clear_bonus = 10.0;        ///< When the territory is clear.
   double time_cost = 0.1;           ///< Per simulated second.
   double outside_cost = 1.0;        ///< Per simulated second with the robot's body fully outside.
+  /// D, macro mode: direction bins. Bin j turns the object's minimal
+  /// corridor T_min by j * 360 / D degrees counter-clockwise; bin 0 is T_min.
+  std::size_t direction_bins = 8;
+  /// Macro mode: the planner (corridors, start places, A*) and the push skill.
+  behavior::ExecutiveConfig executive;
+  /// The start pose each episode gets from its seed: the heading turned by
+  /// up to this much either way [rad] (default: any heading) ...
+  double start_heading_jitter = 3.141592653589793;
+  /// ... and the position moved by up to this much [m], where the robot's
+  /// circle stays inside and clear of the objects (else it stays put).
+  double start_position_jitter = 0.02;
+  int image_width = 96;             ///< Size of image() [px].
+  int image_height = 96;
 };
 
 /// The observation vector's layout: one name and bound per entry.
@@ -50,6 +74,14 @@ struct StepResult {
   bool truncated = false;    ///< The scenario's time limit passed.
   std::size_t removed = 0;   ///< Objects outside the territory now.
   double sim_time = 0.0;     ///< [s].
+  /// Macro mode: why the macro failed ("" when it succeeded): a condition
+  /// that does not hold ("object_absent", "no_clear_corridor",
+  /// "start_outside", "start_blocked", "no_path") or how the skill failed
+  /// ("objects_moved", "approach_timeout", "push_failed", "time_limit").
+  std::string macro_failure;
+  double planning_seconds = 0.0;  ///< Macro mode: CPU time spent planning this step [s, wall clock].
+  double physics_seconds = 0.0;   ///< Macro mode: time spent in control and physics this step [s, wall clock].
+  std::size_t physics_steps = 0;  ///< Simulator steps taken this step.
 };
 
 /// Observation (float32, coordinates relative to the territory's bounding-box
@@ -82,9 +114,34 @@ class Env {
 
   /// Starts an episode; the same seed gives the same episode.
   std::vector<float> reset(std::uint64_t seed);
-  /// One control period with wheel speeds `left`, `right` in [-1, 1] (times
-  /// max_speed; values outside are clipped). reset() must have been called.
+  /// Velocity mode: one control period with wheel speeds `left`, `right` in
+  /// [-1, 1] (times max_speed; values outside are clipped, NaN counts as 0).
+  /// reset() must have been called; throws std::logic_error in macro mode.
   StepResult step(double left, double right);
+
+  /// Macro mode: K D actions; 0 in velocity mode.
+  std::size_t action_count() const;
+  /// Macro mode: pushes object slot action / D along direction bin
+  /// action % D. When Conditions 1-3 hold, the robot follows the path to the
+  /// start place, turns to the push heading and pushes, and the step ends
+  /// when the push ends, fails, or the time limit passes. When they do not
+  /// hold, the robot stands still for one control period and the step
+  /// reports why in macro_failure. Throws std::out_of_range for an action
+  /// outside [0, K D), std::logic_error in velocity mode.
+  StepResult step_macro(std::size_t action);
+  /// Macro mode: K D flags, 1 where the slot's object is on the territory
+  /// and Conditions 1-3 hold for that direction, so that step_macro() would
+  /// push.
+  std::vector<std::uint8_t> action_mask();
+  /// Macro mode: the action the paper's model (Algorithm 3) would choose
+  /// now, with the rotating search in steps of one bin (0, +1, -1, +2, ...);
+  /// nullopt when no object can be pushed.
+  std::optional<std::size_t> primitive_action();
+
+  /// The current state as an image_height x image_width RGB image (3 bytes
+  /// per pixel, rows top to bottom), drawn by the same renderer as the
+  /// pictures and letterboxed to the size.
+  std::vector<std::uint8_t> image() const;
 
   /// The current scenario and simulator (after reset).
   const scenario::Scenario& scenario() const;
@@ -93,6 +150,11 @@ class Env {
  private:
   std::vector<float> observe() const;
   std::size_t count_outside() const;
+  void jitter_start(scenario::Rng& rng);
+  /// Rewards and episode ends after simulator steps that took `elapsed`
+  /// simulated seconds, `outside_time` of them with the robot fully outside.
+  void score(StepResult& result, double elapsed, double outside_time);
+  class Macro;
 
   ScenarioSource source_;
   EnvConfig config_;
@@ -101,6 +163,7 @@ class Env {
   std::unique_ptr<sim::Simulator> simulator_;
   std::vector<bool> outside_;
   int substeps_ = 1;
+  std::unique_ptr<Macro> macro_;
 };
 
 }  // namespace terraclean::env

@@ -18,6 +18,7 @@ struct TopDownOptions {
   bool maneuver_disc = true;  ///< The robot's manoeuvre disc F_MR, dashed.
   bool scale_bar = true;      ///< A scale bar in the lower-left corner.
   bool title = true;          ///< The scenario name in the upper-left corner.
+  bool caption = true;        ///< render_run, render_state: the outcome or time below the title.
 };
 
 /// Draws the scenario onto a new canvas sized for it.

@@ -1,0 +1,147 @@
+// Macro mode: one planned push per step, its action mask, the primitive
+// model's choice, and the image observation.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <numeric>
+#include <set>
+
+#include "terraclean/env/env.hpp"
+#include "terraclean/scenario/json.hpp"
+
+namespace terraclean::env {
+namespace {
+
+EnvConfig macro_config() {
+  EnvConfig config;
+  config.action_mode = ActionMode::macro;
+  return config;
+}
+
+ScenarioSource kegelring() { return {{scenario::load_scenario("kegelring")}, std::nullopt}; }
+
+TEST(EnvMacro, HasKTimesDActions) {
+  Env env(kegelring(), macro_config());
+  EXPECT_EQ(env.action_count(), 16u * 8u);
+  env.reset(0);
+  EXPECT_EQ(env.action_mask().size(), env.action_count());
+  Env velocity(kegelring(), {});
+  EXPECT_EQ(velocity.action_count(), 0u);
+}
+
+TEST(EnvMacro, PrimitiveActionsClearKegelringForEverySeed) {
+  // The paper's model, one macro step per push: 8 cans, 8 steps.
+  Env env(kegelring(), macro_config());
+  for (std::uint64_t seed = 0; seed < 20; ++seed) {
+    env.reset(seed);
+    StepResult result;
+    int steps = 0;
+    while (!result.terminated && !result.truncated && steps < 40) {
+      const auto action = env.primitive_action();
+      ASSERT_TRUE(action) << "seed " << seed << " step " << steps;
+      ASSERT_EQ(env.action_mask()[*action], 1) << "the primitive action is masked out";
+      result = env.step_macro(*action);
+      EXPECT_EQ(result.macro_failure, "") << "seed " << seed << " step " << steps;
+      ++steps;
+    }
+    EXPECT_TRUE(result.terminated) << "seed " << seed << " removed " << result.removed;
+    EXPECT_EQ(steps, 8) << "seed " << seed;
+    EXPECT_LT(result.sim_time, env.scenario().time_limit);
+  }
+}
+
+TEST(EnvMacro, EveryUnmaskedActionPushesAndEveryMaskedOneFailsItsConditions) {
+  Env probe(kegelring(), macro_config());
+  probe.reset(3);
+  const std::vector<std::uint8_t> mask = probe.action_mask();
+  std::size_t allowed = 0;
+  for (std::size_t action = 0; action < mask.size(); ++action) {
+    if (action / 8 >= 8) {
+      EXPECT_EQ(mask[action], 0) << "empty slot " << action / 8;
+      continue;
+    }
+    Env env(kegelring(), macro_config());
+    env.reset(3);
+    const StepResult result = env.step_macro(action);
+    if (mask[action]) {
+      ++allowed;
+      EXPECT_NE(result.macro_failure, "no_clear_corridor") << action;
+      EXPECT_NE(result.macro_failure, "start_outside") << action;
+      EXPECT_NE(result.macro_failure, "start_blocked") << action;
+      EXPECT_NE(result.macro_failure, "no_path") << action;
+      EXPECT_GT(result.physics_steps, 6u) << action;
+    } else {
+      EXPECT_TRUE(std::set<std::string>({"no_clear_corridor", "start_outside", "start_blocked", "no_path"})
+                      .contains(result.macro_failure))
+          << action << ": " << result.macro_failure;
+      EXPECT_EQ(result.physics_steps, 6u) << "a failed macro waits one control period";
+    }
+  }
+  EXPECT_GT(allowed, 8u);
+}
+
+TEST(EnvMacro, AbsentObjectsAreMaskedAndReported) {
+  Env env(kegelring(), macro_config());
+  env.reset(0);
+  const StepResult result = env.step_macro(15 * 8);  // slot 15: Kegelring has 8 cans
+  EXPECT_EQ(result.macro_failure, "object_absent");
+  EXPECT_NEAR(result.sim_time, 0.1, 1e-6);  // six physics steps of 1/60 s
+  EXPECT_LT(result.reward, 0.0);  // the time cost
+  // Once a can is out, its slot is masked.
+  const std::size_t action = *env.primitive_action();
+  ASSERT_EQ(env.step_macro(action).macro_failure, "");
+  const auto mask = env.action_mask();
+  const std::size_t slot = action / 8;
+  EXPECT_TRUE(std::all_of(mask.begin() + static_cast<long>(slot * 8), mask.begin() + static_cast<long>(slot * 8 + 8),
+                          [](std::uint8_t flag) { return flag == 0; }));
+  EXPECT_EQ(env.step_macro(action).macro_failure, "object_absent");
+}
+
+TEST(EnvMacro, SameSeedAndActionsGiveTheSameObservations) {
+  Env first(kegelring(), macro_config());
+  Env second(kegelring(), macro_config());
+  EXPECT_EQ(first.reset(11), second.reset(11));
+  for (std::size_t action : {0u, 9u, 17u, 26u, 35u, 44u, 53u, 62u}) {
+    const StepResult a = first.step_macro(action);
+    const StepResult b = second.step_macro(action);
+    ASSERT_EQ(a.observation, b.observation);
+    ASSERT_EQ(a.reward, b.reward);
+    ASSERT_EQ(a.macro_failure, b.macro_failure);
+  }
+}
+
+TEST(EnvMacro, ModesAndRangesAreChecked) {
+  Env env(kegelring(), macro_config());
+  EXPECT_THROW(env.step_macro(0), std::logic_error);  // before reset
+  env.reset(0);
+  EXPECT_THROW(env.step_macro(16 * 8), std::out_of_range);
+  EXPECT_THROW(env.step(0.0, 0.0), std::logic_error);
+  Env velocity(kegelring(), {});
+  velocity.reset(0);
+  EXPECT_THROW(velocity.step_macro(0), std::logic_error);
+  EXPECT_THROW(velocity.action_mask(), std::logic_error);
+}
+
+TEST(EnvImage, IsAnRgbImageOfTheConfiguredSize) {
+  EnvConfig config;
+  config.image_width = 96;
+  config.image_height = 64;
+  Env env(kegelring(), config);
+  env.reset(0);
+  const std::vector<std::uint8_t> image = env.image();
+  ASSERT_EQ(image.size(), 96u * 64u * 3u);
+  EXPECT_EQ(image, env.image());  // the same state, the same pixels
+  std::set<std::uint8_t> reds;
+  for (std::size_t i = 0; i < image.size(); i += 3) {
+    reds.insert(image[i]);
+  }
+  EXPECT_GT(reds.size(), 10u) << "the image should show the floor, the line, the cans and the robot";
+  for (int k = 0; k < 10; ++k) {
+    env.step(1.0, 1.0);
+  }
+  EXPECT_NE(image, env.image()) << "the robot moved";
+}
+
+}  // namespace
+}  // namespace terraclean::env
