@@ -4,6 +4,7 @@ pybind11_add_module(_core
   module.cpp
   json_convert.cpp
   conversions.cpp
+  env_options.cpp
   bind_scenario.cpp
   bind_render.cpp
   bind_grid_astar.cpp

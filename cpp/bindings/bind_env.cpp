@@ -6,13 +6,16 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <array>
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 #include <string>
 
 #include "bindings.hpp"
 #include "conversions.hpp"
+#include "env_options.hpp"
 #include "terraclean/env/env.hpp"
+#include "terraclean/env/primitive_controller.hpp"
 #include "terraclean/render/run_picture.hpp"
 
 namespace terraclean::bindings {
@@ -27,7 +30,7 @@ py::array_t<float> to_array(const std::vector<float>& values) {
   return array;
 }
 
-py::array_t<std::uint8_t> rgb_frame(const env::Env& e, int width_px) {
+cv::Mat render_bgr(const env::Env& e, render::TopDownOptions options) {
   const auto& states = e.simulator().objects();
   std::vector<geometry::Vec2> positions;
   std::vector<double> angles;
@@ -35,28 +38,81 @@ py::array_t<std::uint8_t> rgb_frame(const env::Env& e, int width_px) {
     positions.push_back(state.position);
     angles.push_back(state.angle);
   }
-  render::TopDownOptions options = picture_options(width_px, false);
   options.title = false;
   options.scale_bar = false;
-  const cv::Mat bgr =
-      render::render_state(e.scenario(), positions, angles, e.simulator().robot().pose, {}, e.simulator().time(), options);
+  return render::render_state(e.scenario(), positions, angles, e.simulator().robot().pose, {}, e.simulator().time(),
+                              options);
+}
+
+py::array_t<std::uint8_t> rgb_of(const cv::Mat& bgr) {
   py::array_t<std::uint8_t> rgb({bgr.rows, bgr.cols, 3});
   cv::Mat view(bgr.rows, bgr.cols, CV_8UC3, rgb.mutable_data());
   cv::cvtColor(bgr, view, cv::COLOR_BGR2RGB);
   return rgb;
 }
 
+py::array_t<std::uint8_t> image_array(env::Env& e) {
+  std::vector<std::uint8_t> pixels;
+  {
+    py::gil_scoped_release release;
+    pixels = e.image();
+  }
+  py::array_t<std::uint8_t> image({e.config().image_height, e.config().image_width, 3});
+  std::copy(pixels.begin(), pixels.end(), image.mutable_data());
+  return image;
+}
+
+py::dict step_info(const env::StepResult& result) {
+  py::dict info;
+  info["removed"] = result.removed;
+  info["sim_time"] = result.sim_time;
+  return info;
+}
+
+py::tuple step_tuple(const env::StepResult& result, py::dict info) {
+  return py::make_tuple(to_array(result.observation), result.reward, result.terminated, result.truncated, info);
+}
+
+/// A macro action from Python: an integer (a Python int or a NumPy integer
+/// scalar or 0-d array) in [0, count).
+std::size_t macro_action(const py::handle& action, std::size_t count) {
+  const py::object index = py::module_::import("operator").attr("index");
+  long long value = 0;
+  try {
+    const py::object integer = index(action);
+    value = integer.cast<long long>();
+  } catch (const py::error_already_set&) {
+    throw py::value_error("macro action must be an integer in [0, " + std::to_string(count) + "), got " +
+                          py::repr(action).cast<std::string>());
+  }
+  if (value < 0 || static_cast<unsigned long long>(value) >= count) {
+    throw py::value_error("macro action must be in [0, " + std::to_string(count) + "), got " + std::to_string(value));
+  }
+  return static_cast<std::size_t>(value);
+}
+
 }  // namespace
 
 void bind_env(py::module_& m) {
-  py::class_<env::Env>(m, "Env", "The C++ environment behind terraclean.envs (velocity action mode).")
-      .def(py::init([](const std::vector<scenario::Scenario>& scenarios, double control_period, std::size_t slots) {
-             env::EnvConfig config;
-             config.control_period = control_period;
-             config.object_slots = slots;
-             return env::Env({scenarios, std::nullopt}, config);
+  py::class_<env::Env>(m, "Env", "The C++ environment behind terraclean.envs.")
+      .def(py::init([](const std::vector<scenario::Scenario>& scenarios, const py::object& generator,
+                       const py::kwargs& settings) {
+             return env::Env(scenario_source(scenarios, generator), env_config(settings));
            }),
-           "scenarios"_a, "control_period"_a = 0.1, "object_slots"_a = 16)
+           "scenarios"_a, "generator"_a = py::none(),
+           "Episodes from `scenarios`, or from terraclean.generate's arguments in the dict `generator`; "
+           "settings as EnvConfig's fields (control_period, object_slots, action_mode, direction_bins, ...).")
+      .def_property_readonly("action_mode",
+                             [](const env::Env& e) {
+                               return e.config().action_mode == env::ActionMode::macro ? "macro" : "velocity";
+                             })
+      .def_property_readonly("action_count", &env::Env::action_count)
+      .def_property_readonly("direction_bins", [](const env::Env& e) { return e.config().direction_bins; })
+      .def_property_readonly("object_slots", [](const env::Env& e) { return e.config().object_slots; })
+      .def_property_readonly("control_period", [](const env::Env& e) { return e.config().control_period; })
+      .def_property_readonly("image_shape", [](const env::Env& e) {
+        return py::make_tuple(e.config().image_height, e.config().image_width, 3);
+      })
       .def_property_readonly("observation_names", [](const env::Env& e) { return e.layout().names; })
       .def_property_readonly("observation_low", [](const env::Env& e) { return to_array(e.layout().low); })
       .def_property_readonly("observation_high", [](const env::Env& e) { return to_array(e.layout().high); })
@@ -91,11 +147,85 @@ void bind_env(py::module_& m) {
               py::gil_scoped_release release;
               result = e.step(left, right);
             }
-            return py::make_tuple(to_array(result.observation), result.reward, result.terminated, result.truncated,
-                                  result.removed, result.sim_time);
+            return step_tuple(result, step_info(result));
           },
-          "action"_a)
-      .def("render", &rgb_frame, "width"_a = 480, "The current state as an (H, W, 3) uint8 RGB array.");
+          "action"_a, "Velocity mode: (observation, reward, terminated, truncated, info).")
+      .def(
+          "step_macro",
+          [](env::Env& e, const py::handle& action) {
+            const std::size_t index = macro_action(action, e.action_count());
+            env::StepResult result;
+            {
+              py::gil_scoped_release release;
+              result = e.step_macro(index);
+            }
+            py::dict info = step_info(result);
+            info["macro_failure"] = result.macro_failure;
+            info["planning_seconds"] = result.planning_seconds;
+            info["physics_seconds"] = result.physics_seconds;
+            return step_tuple(result, info);
+          },
+          "action"_a, "Macro mode: (observation, reward, terminated, truncated, info).")
+      .def(
+          "action_mask",
+          [](env::Env& e) {
+            std::vector<std::uint8_t> mask;
+            {
+              py::gil_scoped_release release;
+              mask = e.action_mask();
+            }
+            py::array_t<bool> flags(static_cast<py::ssize_t>(mask.size()));
+            std::transform(mask.begin(), mask.end(), flags.mutable_data(), [](std::uint8_t f) { return f != 0; });
+            return flags;
+          },
+          "Macro mode: a bool per action, True where the push is possible now.")
+      .def(
+          "primitive_action",
+          [](env::Env& e) -> py::object {
+            std::optional<std::size_t> action;
+            {
+              py::gil_scoped_release release;
+              action = e.primitive_action();
+            }
+            return action ? py::object(py::int_(*action)) : py::object(py::none());
+          },
+          "Macro mode: the paper's model's choice now, or None when nothing can be pushed.")
+      .def("image", &image_array, "The image observation: (image_height, image_width, 3) uint8, RGB.")
+      .def(
+          "render",
+          [](const env::Env& e, int width) {
+            const render::TopDownOptions options = picture_options(width, false);
+            cv::Mat bgr;
+            {
+              py::gil_scoped_release release;
+              bgr = render_bgr(e, options);
+            }
+            return rgb_of(bgr);
+          },
+          "width"_a = 480, "The current state as an (H, W, 3) uint8 RGB array.");
+
+  py::class_<env::PrimitiveController>(m, "PrimitiveController",
+                                       "The executive following the paper's model on a velocity-mode Env.")
+      .def(py::init<>())
+      .def("reset", &env::PrimitiveController::reset, "env"_a, py::keep_alive<1, 2>(),
+           "Start on env's current episode (after env.reset()).")
+      .def(
+          "act",
+          [](env::PrimitiveController& c, const env::Env& e) {
+            std::array<double, 2> action{};
+            {
+              py::gil_scoped_release release;
+              action = c.act(e);
+            }
+            py::array_t<float> array(2);
+            array.mutable_at(0) = static_cast<float>(action[0]);
+            array.mutable_at(1) = static_cast<float>(action[1]);
+            return array;
+          },
+          "env"_a, "Wheel speeds in [-1, 1] for env's current state (float32, shape (2,)).")
+      .def_property_readonly("outcome",
+                             [](const env::PrimitiveController& c) { return behavior::to_string(c.result().outcome); })
+      .def_property_readonly("reason", [](const env::PrimitiveController& c) { return c.result().reason; });
 
   m.def(
       "encode_png",

@@ -76,8 +76,9 @@ void set_generator_option(scenario::GeneratorOptions& options, const std::string
   }
 }
 
-/// GeneratorOptions from terraclean.generate's keyword arguments.
-scenario::GeneratorOptions generator_options(const py::kwargs& kwargs) {
+}  // namespace
+
+scenario::GeneratorOptions generator_options(const py::dict& kwargs) {
   scenario::GeneratorOptions options;
   for (const auto& [key_handle, value] : kwargs) {
     const std::string key = key_handle.cast<std::string>();
@@ -90,8 +91,6 @@ scenario::GeneratorOptions generator_options(const py::kwargs& kwargs) {
   }
   return options;
 }
-
-}  // namespace
 
 void bind_scenario(py::module_& m) {
   py::register_exception_translator([](std::exception_ptr pointer) {

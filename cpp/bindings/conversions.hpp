@@ -8,6 +8,7 @@
 #include <string>
 
 #include "terraclean/geometry/types.hpp"
+#include "terraclean/scenario/generator.hpp"
 #include "terraclean/render/top_down.hpp"
 
 namespace terraclean::bindings {
@@ -20,6 +21,10 @@ std::string fspath(const pybind11::object& path);
 
 /// Picture settings; raises ValueError naming `width` outside [16, 16384] px.
 render::TopDownOptions picture_options(int width_px, bool labels = true);
+
+/// GeneratorOptions from terraclean.generate's keyword arguments; raises
+/// TypeError naming an unknown key or a value of the wrong type.
+scenario::GeneratorOptions generator_options(const pybind11::dict& kwargs);
 
 /// `image` encoded as PNG bytes.
 pybind11::bytes png_bytes(const cv::Mat& image);

@@ -39,6 +39,13 @@ __version__: str = _core.__version__
 
 # Gymnasium environments: gymnasium.make("terraclean/TerritoryCleaning-v0").
 gymnasium.register(id="terraclean/TerritoryCleaning-v0", entry_point="terraclean.envs:TerritoryCleaningEnv")
+gymnasium.register(
+    id="terraclean/TerritoryCleaningMacro-v0",
+    entry_point="terraclean.envs:TerritoryCleaningEnv",
+    kwargs={"action_mode": "macro"},
+)
+
+from terraclean import envs, policies  # noqa: E402  (they need the registrations above)
 
 __all__ = [
     "GeneratorError",
@@ -54,9 +61,11 @@ __all__ = [
     "ScenarioError",
     "Territory",
     "__version__",
+    "envs",
     "examples",
     "generate",
     "plan",
+    "policies",
     "simulate",
 ]
 

@@ -25,6 +25,40 @@ def _scenarios(scenario: Union[ScenarioLike, Iterable[ScenarioLike]]) -> list:
     return loaded
 
 
+def make_core_env(
+    scenario: Union[ScenarioLike, Iterable[ScenarioLike], None],
+    *,
+    generator: dict[str, Any] | None,
+    image_size: tuple[int, int],
+    **settings: Any,
+) -> _core.Env:
+    """The C++ env for TerritoryCleaningEnv's arguments (shared with terraclean.vector)."""
+    if generator is not None and scenario is not None:
+        raise ValueError("give either scenario or generator, not both")
+    if generator is not None and not isinstance(generator, dict):
+        raise TypeError(f"generator must be a dict of terraclean.generate's arguments, got {generator!r}")
+    scenarios = [] if generator is not None else _scenarios("kegelring" if scenario is None else scenario)
+    try:
+        width, height = (int(v) for v in image_size)
+    except (TypeError, ValueError):
+        raise ValueError(f"image_size must be (width, height) in pixels, got {image_size!r}") from None
+    return _core.Env(scenarios, generator, image_width=width, image_height=height, **settings)
+
+
+def observation_space(core: _core.Env, observation: str) -> spaces.Box:
+    """The observation space, from the layout and image size C++ reports."""
+    if observation == "image":
+        return spaces.Box(low=0, high=255, shape=tuple(core.image_shape), dtype=np.uint8)
+    return spaces.Box(low=core.observation_low, high=core.observation_high, dtype=np.float32)
+
+
+def action_space(core: _core.Env) -> spaces.Space:
+    """Box(2) wheel speeds in velocity mode, Discrete(K * D) in macro mode."""
+    if core.action_mode == "macro":
+        return spaces.Discrete(core.action_count)
+    return spaces.Box(low=-1.0, high=1.0, shape=(2,), dtype=np.float32)
+
+
 def _has_display() -> bool:
     """True where a window can open: a desktop session, macOS or Windows."""
     return bool(os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")) or os.name == "nt" or (
@@ -38,18 +72,32 @@ class TerritoryCleaningEnv(gymnasium.Env):
     ## Description
     The robot of a terraclean scenario drives on a Box2D floor among cans and
     boxes, and must push every object out over the boundary line (the
-    paper's task; see PAPER.md). Physics, motors and rewards run in C++.
+    paper's task; see PAPER.md). Physics, motors, planning and rewards run in
+    C++.
 
     ## Action Space
-    ``Box(-1, 1, (2,), float32)``: the left and right wheel speeds, as
-    fractions of the robot's ``max_speed``. Each action is held for one
-    control period (``control_period``, default 0.1 s: six physics steps at
-    60 Hz). Values outside [-1, 1] are clipped.
+    ``action_mode="velocity"`` (``terraclean/TerritoryCleaning-v0``):
+    ``Box(-1, 1, (2,), float32)``, the left and right wheel speeds as
+    fractions of the robot's ``max_speed``, held for one control period
+    (``control_period``, default 0.1 s: six physics steps at 60 Hz). Values
+    outside [-1, 1] are clipped.
+
+    ``action_mode="macro"`` (``terraclean/TerritoryCleaningMacro-v0``):
+    ``Discrete(K * D)``. Action ``a`` pushes the object in slot ``a // D``
+    along direction bin ``a % D``: bin 0 is the object's minimal corridor
+    T_min, bin j turns it by ``j * 360 / D`` degrees counter-clockwise
+    (``direction_bins`` D, default 8). Where the paper's Conditions 1-3 hold,
+    the C++ executive runs the whole skill in one step: the A* path to the
+    start place, turning to the push heading, the push, backing off. Where
+    they do not, the robot waits one control period (backing away if it
+    stands where no path can start). ``action_masks()`` gives the actions
+    that push (sb3-contrib's MaskablePPO uses it); when none does, it allows
+    every present object's actions, so that a masked policy always has one.
 
     ## Observation Space
-    ``Box(float32)`` of size 6 + 5 K + 4 (K = ``object_slots``, default 16,
-    so 90), coordinates relative to the territory's bounding-box centre and
-    divided by half its larger side S:
+    ``observation="vector"``: ``Box(float32)`` of size 6 + 5 K + 4
+    (K = ``object_slots``, default 16, so 90), coordinates relative to the
+    territory's bounding-box centre and divided by half its larger side S:
     - the robot: x, y, cos and sin of its heading, forward speed / max_speed,
       turn rate / max_angular_speed;
     - K object slots in scenario order: x, y, radius / S, present (1 while on
@@ -60,64 +108,125 @@ class TerritoryCleaningEnv(gymnasium.Env):
     ``env.unwrapped.observation_names`` names every entry. The bounds come
     from the C++ layout.
 
+    ``observation="image"``: ``Box(0, 255, (H, W, 3), uint8)``, a top-down
+    picture drawn by the same renderer as ``Scenario.render``, in **RGB**
+    channel order (channels last), letterboxed to ``image_size`` = (W, H),
+    default (96, 96).
+
     ## Rewards
-    Per step: +1 for each object whose circle has left the territory, -1 for
-    each that came back in, +10 when the territory is clear, -0.1 per
-    simulated second, and -1 per second the robot spends fully outside.
+    Per step: ``removal_reward`` (+1) for each object whose circle has left
+    the territory, ``-return_penalty`` (-1) for each that came back in,
+    ``clear_bonus`` (+10) when the territory is clear, ``-time_cost`` (-0.1)
+    per simulated second, and ``-outside_cost`` (-1) per second the robot
+    spends fully outside.
 
     ## Starting State
-    The scenario as its file gives it. With several scenarios, ``reset(seed)``
-    picks one from the seed.
+    The scenario as its file gives it, or as the generator draws it from the
+    reset seed; with several scenarios, the seed picks one. The seed also
+    turns the robot to a random heading (``start_heading_jitter``, default
+    pi rad either way) and moves it by up to ``start_position_jitter``
+    (0.02 m) where that place is clear.
 
     ## Episode Termination
     ``terminated`` when every object is out; ``truncated`` when the
-    scenario's ``time_limit`` (120 s for Kegelring) has passed.
+    scenario's ``time_limit`` (120 s for Kegelring) has passed. ``info`` has
+    ``removed`` and ``sim_time`` [s]; in macro mode also ``macro_failure``
+    (why a macro did not push: ``""``, ``object_absent``,
+    ``no_clear_corridor``, ``start_outside``, ``start_blocked``, ``no_path``,
+    ``objects_moved``, ``approach_timeout``, ``push_failed`` or
+    ``time_limit``). After each macro step, ``env.unwrapped.step_timing``
+    holds its wall-clock ``planning_seconds`` and ``physics_seconds`` (kept
+    out of ``info``, which is the same for the same seed and actions).
 
     ## Arguments
     ``gymnasium.make("terraclean/TerritoryCleaning-v0", scenario="kegelring",
-    control_period=0.1, object_slots=16, render_mode=None)``.
+    generator=None, action_mode="velocity", observation="vector",
+    control_period=0.1, object_slots=16, direction_bins=8,
+    image_size=(96, 96), render_mode=None, **settings)``.
     ``scenario`` is a path, a built-in example name, a ``Scenario``, or a list
-    of them. ``render_mode`` ``"rgb_array"`` returns (H, W, 3) uint8 frames in
-    RGB order; ``"human"`` shows them inline in Jupyter, or in a
-    matplotlib window where a display exists (and drops them otherwise).
+    of them. ``generator`` is a dict of ``terraclean.generate``'s keyword
+    arguments (its ``seed`` comes from each reset) and replaces
+    ``scenario``. ``settings`` are the reward weights and start jitters named
+    above. ``render_mode`` ``"rgb_array"`` returns (H, W, 3) uint8 frames in
+    RGB order; ``"human"`` shows them inline in Jupyter, or in a matplotlib
+    window where a display exists (and drops them otherwise).
     """
 
     metadata = {"render_modes": ["rgb_array", "human"], "render_fps": 10}
 
     def __init__(
         self,
-        scenario: Union[ScenarioLike, Iterable[ScenarioLike]] = "kegelring",
+        scenario: Union[ScenarioLike, Iterable[ScenarioLike], None] = None,
         *,
+        generator: dict[str, Any] | None = None,
+        action_mode: str = "velocity",
+        observation: str = "vector",
         control_period: float = 0.1,
         object_slots: int = 16,
+        direction_bins: int = 8,
+        image_size: tuple[int, int] = (96, 96),
         render_mode: str | None = None,
+        **settings: float,
     ):
         if render_mode is not None and render_mode not in self.metadata["render_modes"]:
             raise ValueError(f"render_mode must be one of {self.metadata['render_modes']} or None, got {render_mode!r}")
-        self._core = _core.Env(_scenarios(scenario), control_period, object_slots)
+        if observation not in ("vector", "image"):
+            raise ValueError(f"observation must be 'vector' or 'image', got {observation!r}")
+        self._core = make_core_env(
+            scenario,
+            generator=generator,
+            action_mode=action_mode,
+            control_period=control_period,
+            object_slots=object_slots,
+            direction_bins=direction_bins,
+            image_size=image_size,
+            **settings,
+        )
+        self.action_mode = action_mode
+        self.observation = observation
         self.render_mode = render_mode
         self.metadata = {**self.metadata, "render_fps": max(1, round(1.0 / control_period))}
         self.observation_names: list[str] = list(self._core.observation_names)
-        self.observation_space = spaces.Box(
-            low=self._core.observation_low, high=self._core.observation_high, dtype=np.float32
-        )
-        self.action_space = spaces.Box(low=-1.0, high=1.0, shape=(2,), dtype=np.float32)
+        self.observation_space = observation_space(self._core, observation)
+        self.action_space = action_space(self._core)
         self._figure = None
+        self.episodes = 0  # resets so far: lets policies notice a new episode
+        self.step_timing: dict[str, float] = {}
+
+    @property
+    def scenario(self) -> _core.Scenario:
+        """The current episode's scenario (after reset)."""
+        return self._core.scenario
 
     def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None):
         super().reset(seed=seed)
+        self.episodes += 1
         episode_seed = int(self.np_random.integers(0, 2**63 - 1))
-        observation = self._core.reset(episode_seed)
+        vector = self._core.reset(episode_seed)
         if self.render_mode == "human":
             self.render()
-        return observation, {"removed": 0, "sim_time": 0.0}
+        return self._observe(vector), {"removed": 0, "sim_time": 0.0}
 
     def step(self, action):
-        # The C++ side checks the shape and that the values are finite.
-        observation, reward, terminated, truncated, removed, sim_time = self._core.step(action)
+        # The C++ side checks the shape, dtype and range.
+        if self.action_mode == "macro":
+            vector, reward, terminated, truncated, info = self._core.step_macro(action)
+            # Wall-clock times vary from run to run, so they stay out of info.
+            self.step_timing = {key: info.pop(key) for key in ("planning_seconds", "physics_seconds")}
+        else:
+            vector, reward, terminated, truncated, info = self._core.step(action)
         if self.render_mode == "human":
             self.render()
-        return observation, float(reward), bool(terminated), bool(truncated), {"removed": removed, "sim_time": sim_time}
+        return self._observe(vector), float(reward), bool(terminated), bool(truncated), info
+
+    def action_masks(self) -> np.ndarray:
+        """Macro mode: one bool per action, True where it pushes (for MaskablePPO)."""
+        if self.action_mode != "macro":
+            raise ValueError("action_masks() needs action_mode='macro'")
+        return self._core.action_mask()
+
+    def _observe(self, vector: np.ndarray) -> np.ndarray:
+        return self._core.image() if self.observation == "image" else vector
 
     def render(self):
         if self.render_mode is None:

@@ -1,4 +1,4 @@
-"""terraclean/TerritoryCleaning-v0: the velocity-mode Gymnasium env."""
+"""terraclean/TerritoryCleaning-v0 and TerritoryCleaningMacro-v0: the Gymnasium envs."""
 
 from __future__ import annotations
 
@@ -14,10 +14,15 @@ from gymnasium.utils.env_checker import check_env
 import terraclean  # noqa: F401  (registers the envs)
 
 ENV_ID = "terraclean/TerritoryCleaning-v0"
+MACRO_ID = "terraclean/TerritoryCleaningMacro-v0"
+BOTH = pytest.mark.parametrize("env_id", [ENV_ID, MACRO_ID])
+NO_JITTER = {"start_heading_jitter": 0.0, "start_position_jitter": 0.0}
 
 
-def test_passes_gymnasiums_env_checker():
-    env = gymnasium.make(ENV_ID, render_mode="rgb_array")
+@BOTH
+@pytest.mark.parametrize("observation", ["vector", "image"])
+def test_passes_gymnasiums_env_checker(env_id, observation):
+    env = gymnasium.make(env_id, observation=observation, render_mode="rgb_array")
     with warnings.catch_warnings():
         warnings.simplefilter("error")
         check_env(env.unwrapped, skip_render_check=False)
@@ -79,7 +84,7 @@ def test_driving_into_a_can_is_rewarded():
         "robot": {"pose": [0.1, 0.0, 0.0], "maneuver_radius": 0.11},
         "objects": [{"id": "can", "position": [0.32, 0.0], "radius": 0.035}],
     })
-    env = gymnasium.make(ENV_ID, scenario=scenario)
+    env = gymnasium.make(ENV_ID, scenario=scenario, **NO_JITTER)
     env.reset(seed=0)
     total, terminated = 0.0, False
     for _ in range(100):
@@ -99,12 +104,14 @@ def test_rgb_frames():
     assert terraclean._core.encode_png(frame)[:4] == b"\x89PNG"
 
 
-def test_passes_stable_baselines3s_env_checker():
+@BOTH
+@pytest.mark.parametrize("observation", ["vector", "image"])
+def test_passes_stable_baselines3s_env_checker(env_id, observation):
     from stable_baselines3.common.env_checker import check_env as sb3_check_env
 
     with warnings.catch_warnings():
         warnings.simplefilter("error")
-        sb3_check_env(gymnasium.make(ENV_ID).unwrapped, warn=True)
+        sb3_check_env(gymnasium.make(env_id, observation=observation).unwrapped, warn=True)
 
 
 def test_ppo_trains_end_to_end():
@@ -116,3 +123,181 @@ def test_ppo_trains_end_to_end():
     model.learn(total_timesteps=2048)
     action, _ = model.predict(env.reset(seed=0)[0], deterministic=True)
     assert env.action_space.contains(action)
+
+
+# Macro mode ------------------------------------------------------------------
+
+
+def macro_rollout(seed: int, steps: int) -> np.ndarray:
+    """Observations of random masked macro actions, episodes restarted."""
+    env = gymnasium.make(MACRO_ID)
+    env.reset(seed=seed)
+    rng = np.random.default_rng(seed)
+    observations = []
+    for _ in range(steps):
+        mask = env.unwrapped.action_masks()
+        observation, _, terminated, truncated, _ = env.step(rng.choice(np.flatnonzero(mask)))
+        observations.append(observation)
+        if terminated or truncated:
+            env.reset()
+    return np.stack(observations)
+
+
+def test_macro_same_seed_same_observations():
+    first = macro_rollout(2, 60)
+    assert np.array_equal(first, macro_rollout(2, 60))
+    assert not np.array_equal(first, macro_rollout(3, 60))
+
+
+def test_macro_action_space_is_slots_times_bins():
+    env = gymnasium.make(MACRO_ID, object_slots=10, direction_bins=6)
+    assert env.action_space == gymnasium.spaces.Discrete(60)
+    env.reset(seed=0)
+    mask = env.unwrapped.action_masks()
+    assert mask.dtype == np.bool_ and mask.shape == (60,)
+    assert mask[:8 * 6].any() and not mask[8 * 6:].any()  # Kegelring has 8 cans
+
+
+def test_macro_info_names_why_a_macro_failed():
+    env = gymnasium.make(MACRO_ID)
+    env.reset(seed=0)
+    mask = env.unwrapped.action_masks()
+    _, reward, _, _, info = env.step(15 * 8)  # an empty slot
+    assert info["macro_failure"] == "object_absent" and reward < 0
+    assert info["sim_time"] == pytest.approx(0.1, abs=1e-5)
+    blocked = int(np.flatnonzero(~mask[: 8 * 8])[0])
+    _, _, _, _, info = env.step(blocked)
+    assert info["macro_failure"] in ("no_clear_corridor", "start_outside", "start_blocked", "no_path")
+    _, reward, _, _, info = env.step(int(np.flatnonzero(mask)[0]))
+    assert info["macro_failure"] == "" and info["removed"] == 1 and reward > 0.5
+    timing = env.unwrapped.step_timing
+    assert timing["planning_seconds"] > 0 and timing["physics_seconds"] > 0
+
+
+@pytest.mark.parametrize(
+    "action, message",
+    [(128, r"\[0, 128\)"), (-1, r"\[0, 128\)"), (1.5, "integer"), (np.zeros(2, dtype=np.int64), "integer"), ("3", "integer")],
+)
+def test_bad_macro_actions_are_named(action, message):
+    env = gymnasium.make(MACRO_ID)
+    env.reset(seed=0)
+    with pytest.raises(ValueError, match=message):
+        env.step(action)
+
+
+def test_macro_accepts_numpy_integers():
+    env = gymnasium.make(MACRO_ID)
+    env.reset(seed=0)
+    for action in (np.int64(0), np.int32(1), np.array(2)):
+        env.step(action)
+
+
+# Episodes --------------------------------------------------------------------
+
+
+def test_episodes_from_the_generator_follow_the_seed():
+    env = gymnasium.make(ENV_ID, generator={"objects": 5, "min_gap": 0.1})
+    env.reset(seed=1)
+    first = env.unwrapped.scenario.to_json()
+    assert len(env.unwrapped.scenario.objects) == 5
+    env.reset(seed=2)
+    assert env.unwrapped.scenario.to_json() != first
+    env.reset(seed=1)
+    assert env.unwrapped.scenario.to_json() == first
+
+
+def test_episodes_from_a_list_of_files(tmp_path):
+    paths = []
+    for seed in range(3):
+        path = tmp_path / f"s{seed}.json"
+        terraclean.generate(seed=seed, objects=seed + 2).save(path)
+        paths.append(path)
+    env = gymnasium.make(ENV_ID, scenario=paths)
+    counts = set()
+    for seed in range(20):
+        env.reset(seed=seed)
+        counts.add(len(env.unwrapped.scenario.objects))
+    assert counts == {2, 3, 4}
+
+
+def test_bad_settings_are_named():
+    with pytest.raises(ValueError, match="action_mode"):
+        gymnasium.make(ENV_ID, action_mode="teleport")
+    with pytest.raises(ValueError, match="observation"):
+        gymnasium.make(ENV_ID, observation="lidar")
+    with pytest.raises(ValueError, match="direction_bins"):
+        gymnasium.make(MACRO_ID, direction_bins=0)
+    with pytest.raises(ValueError, match="image_width"):
+        gymnasium.make(ENV_ID, observation="image", image_size=(8, 96))
+    with pytest.raises(TypeError, match="gravity"):
+        gymnasium.make(ENV_ID, gravity=9.81)
+    with pytest.raises(TypeError, match="objects_count"):
+        gymnasium.make(ENV_ID, generator={"objects_count": 3})
+    with pytest.raises(ValueError, match="either scenario or generator"):
+        gymnasium.make(ENV_ID, scenario="kegelring", generator={"objects": 3})
+
+
+def test_image_observations_are_rgb_renderings():
+    env = gymnasium.make(ENV_ID, observation="image", image_size=(128, 96))
+    observation, _ = env.reset(seed=0)
+    assert observation.shape == (96, 128, 3) and observation.dtype == np.uint8
+    assert env.observation_space.contains(observation)
+    moved, *_ = env.step(np.array([1.0, 1.0], dtype=np.float32))
+    assert not np.array_equal(observation, moved)
+    # Cans are drawn orange-red: more red than blue, in RGB order.
+    red, blue = observation[..., 0].astype(int), observation[..., 2].astype(int)
+    assert ((red - blue) > 80).sum() > 20
+
+
+# The primitive policy ----------------------------------------------------------
+
+
+def test_primitive_policy_clears_kegelring_in_macro_mode_for_every_seed():
+    from terraclean.policies import PrimitivePolicy
+
+    env = gymnasium.make(MACRO_ID)
+    policy = PrimitivePolicy(env)
+    for seed in range(20):
+        observation, info = env.reset(seed=seed)
+        policy.reset(seed)
+        terminated = truncated = False
+        while not (terminated or truncated):
+            observation, _, terminated, truncated, info = env.step(policy.act(observation, info))
+        assert terminated, f"seed {seed}: {info}"
+
+
+def test_primitive_policy_clears_kegelring_in_velocity_mode():
+    from terraclean.policies import PrimitivePolicy
+
+    env = gymnasium.make(ENV_ID)
+    policy = PrimitivePolicy(env)
+    cleared = 0
+    for seed in range(20):
+        observation, info = env.reset(seed=seed)
+        terminated = truncated = False
+        while not (terminated or truncated):
+            action = policy.act(observation, info)
+            assert env.action_space.contains(action)
+            observation, _, terminated, truncated, info = env.step(action)
+        cleared += terminated
+    assert cleared >= 19
+
+
+def test_heuristic_demo_prints_and_returns_the_total_reward(capsys):
+    from terraclean.policies import demo_heuristic
+
+    total = demo_heuristic(seed=0)
+    assert total > 10
+    assert "cleared" in capsys.readouterr().out
+
+
+def test_maskable_ppo_trains_on_the_macro_env():
+    """A smoke test of the tool chain, not a quality bar."""
+    from sb3_contrib import MaskablePPO
+
+    env = gymnasium.make(MACRO_ID)
+    model = MaskablePPO("MlpPolicy", env, n_steps=64, batch_size=32, n_epochs=2, seed=0, device="cpu", verbose=0)
+    model.learn(total_timesteps=256)
+    observation, _ = env.reset(seed=0)
+    action, _ = model.predict(observation, action_masks=env.unwrapped.action_masks(), deterministic=True)
+    assert env.unwrapped.action_masks()[action]
