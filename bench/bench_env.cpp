@@ -1,5 +1,6 @@
-// The C++ environment's step on the Kegelring example, random wheel speeds:
-// the part of a Python env step that is not the interpreter.
+// The C++ environment on the Kegelring example: a velocity step with random
+// wheel speeds (the part of a Python env step that is not the interpreter),
+// a macro step of the paper's model, the action mask and the image.
 //
 //   build/.../bench/bench_env --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 
@@ -26,6 +27,48 @@ void BM_EnvStep(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_EnvStep);
+
+/// One macro step of the paper's model (plan one push, drive it out), the
+/// Kegelring cleared over and over: the time a macro step costs in C++.
+void BM_EnvMacroStep(benchmark::State& state) {
+  env::EnvConfig config;
+  config.action_mode = env::ActionMode::macro;
+  env::Env environment({{scenario::load_scenario("kegelring")}, std::nullopt}, config);
+  environment.reset(0);
+  std::uint64_t seed = 0;
+  for (auto _ : state) {
+    const auto action = environment.primitive_action();
+    const env::StepResult result = environment.step_macro(action.value_or(0));
+    if (result.terminated || result.truncated) {
+      environment.reset(++seed);
+    }
+    benchmark::DoNotOptimize(result);
+  }
+}
+BENCHMARK(BM_EnvMacroStep)->Unit(benchmark::kMicrosecond);
+
+/// The action mask: every slot and direction bin checked (16 x 8) on the
+/// Kegelring start.
+void BM_EnvActionMask(benchmark::State& state) {
+  env::EnvConfig config;
+  config.action_mode = env::ActionMode::macro;
+  env::Env environment({{scenario::load_scenario("kegelring")}, std::nullopt}, config);
+  environment.reset(0);
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(environment.action_mask());
+  }
+}
+BENCHMARK(BM_EnvActionMask)->Unit(benchmark::kMicrosecond);
+
+/// The 96 x 96 image observation.
+void BM_EnvImage(benchmark::State& state) {
+  env::Env environment({{scenario::load_scenario("kegelring")}, std::nullopt}, {});
+  environment.reset(0);
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(environment.image());
+  }
+}
+BENCHMARK(BM_EnvImage)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 
