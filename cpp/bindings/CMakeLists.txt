@@ -10,7 +10,8 @@ pybind11_add_module(_core
   bind_grid_astar.cpp
   bind_planning.cpp
   bind_behavior.cpp
-  bind_env.cpp)
+  bind_env.cpp
+  bind_vector_env.cpp)
 target_link_libraries(_core PRIVATE terraclean::scenario terraclean::planning terraclean::behavior terraclean::env terraclean::render opencv_imgcodecs)
 target_compile_definitions(_core PRIVATE TERRACLEAN_VERSION="${PROJECT_VERSION}")
 terraclean_target_defaults(_core)

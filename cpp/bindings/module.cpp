@@ -13,4 +13,5 @@ PYBIND11_MODULE(_core, module) {
   terraclean::bindings::bind_grid_astar(module);
   terraclean::bindings::bind_behavior(module);
   terraclean::bindings::bind_env(module);
+  terraclean::bindings::bind_vector_env(module);
 }

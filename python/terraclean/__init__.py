@@ -38,14 +38,20 @@ from terraclean._generate import generate
 __version__: str = _core.__version__
 
 # Gymnasium environments: gymnasium.make("terraclean/TerritoryCleaning-v0").
-gymnasium.register(id="terraclean/TerritoryCleaning-v0", entry_point="terraclean.envs:TerritoryCleaningEnv")
+# gymnasium.make_vec(..., vectorization_mode="vector_entry_point") gives the native vector env.
+gymnasium.register(
+    id="terraclean/TerritoryCleaning-v0",
+    entry_point="terraclean.envs:TerritoryCleaningEnv",
+    vector_entry_point="terraclean.vector:TerritoryCleaningVectorEnv",
+)
 gymnasium.register(
     id="terraclean/TerritoryCleaningMacro-v0",
     entry_point="terraclean.envs:TerritoryCleaningEnv",
+    vector_entry_point="terraclean.vector:TerritoryCleaningVectorEnv",
     kwargs={"action_mode": "macro"},
 )
 
-from terraclean import envs, policies  # noqa: E402  (they need the registrations above)
+from terraclean import envs, policies, vector  # noqa: E402  (they need the registrations above)
 
 __all__ = [
     "GeneratorError",
@@ -67,6 +73,7 @@ __all__ = [
     "plan",
     "policies",
     "simulate",
+    "vector",
 ]
 
 

@@ -30,9 +30,12 @@ def make_core_env(
     *,
     generator: dict[str, Any] | None,
     image_size: tuple[int, int],
+    core: Any = None,
     **settings: Any,
-) -> _core.Env:
-    """The C++ env for TerritoryCleaningEnv's arguments (shared with terraclean.vector)."""
+):
+    """The C++ env for TerritoryCleaningEnv's arguments: ``core`` (default
+    ``_core.Env``; terraclean.vector passes ``_core.VectorEnv`` and its own
+    settings) built from the scenarios or generator and the settings."""
     if generator is not None and scenario is not None:
         raise ValueError("give either scenario or generator, not both")
     if generator is not None and not isinstance(generator, dict):
@@ -42,7 +45,7 @@ def make_core_env(
         width, height = (int(v) for v in image_size)
     except (TypeError, ValueError):
         raise ValueError(f"image_size must be (width, height) in pixels, got {image_size!r}") from None
-    return _core.Env(scenarios, generator, image_width=width, image_height=height, **settings)
+    return (core or _core.Env)(scenarios, generator, image_width=width, image_height=height, **settings)
 
 
 def observation_space(core: _core.Env, observation: str) -> spaces.Box:

@@ -1,0 +1,339 @@
+// The vector environment for terraclean.vector: N C++ envs reset and
+// stepped by C++ threads with the GIL released, NEXT_STEP autoreset, and
+// batches as NumPy arrays. Actions are checked here, before any env runs.
+
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "bindings.hpp"
+#include "env_options.hpp"
+#include "terraclean/env/vector_env.hpp"
+
+namespace terraclean::bindings {
+namespace py = pybind11;
+using namespace pybind11::literals;
+
+namespace {
+
+using Floats = py::array_t<double, py::array::c_style | py::array::forcecast>;
+using Integers = py::array_t<std::int64_t, py::array::c_style | py::array::forcecast>;
+using Seeds = py::array_t<std::uint64_t, py::array::c_style | py::array::forcecast>;
+using Flags = py::array_t<std::uint8_t, py::array::c_style | py::array::forcecast>;
+
+bool macro_mode(const env::VectorEnv& v) { return v.config().action_mode == env::ActionMode::macro; }
+
+std::string shape_text(const py::array& array) { return py::str(array.attr("shape")).cast<std::string>(); }
+
+std::string dtype_text(const py::array& array) { return py::str(array.dtype()).cast<std::string>(); }
+
+/// `values` as a C-contiguous Array (of uint64 seeds or uint8 flags) of
+/// shape (N,); raises ValueError naming `name` for another shape.
+template <class Array>
+Array per_env(const py::handle& values, std::size_t n, const char* name) {
+  const auto array = py::array::ensure(values);
+  if (!array || array.ndim() != 1 || static_cast<std::size_t>(array.shape(0)) != n) {
+    throw py::value_error(std::string(name) + " must have shape (" + std::to_string(n) + ",), one per env, got " +
+                          (array ? shape_text(array) : py::repr(values).cast<std::string>()));
+  }
+  return Array::ensure(array);
+}
+
+/// Copies `count` values of type T from a C-contiguous buffer.
+template <class T>
+std::vector<double> widen(const void* data, std::size_t count) {
+  const T* values = static_cast<const T*>(data);
+  return std::vector<double>(values, values + count);
+}
+
+/// Velocity mode: actions as N x 2 doubles; raises ValueError unless a
+/// floating-point array of shape (N, 2) with finite values.
+std::vector<double> wheel_actions(const py::handle& actions, std::size_t n) {
+  const auto array = py::array::ensure(actions);
+  const std::string expected = "actions must be a float array of shape (" + std::to_string(n) +
+                               ", 2) (left and right wheel speeds in [-1, 1] for each env)";
+  if (!array) {
+    throw py::value_error(expected + ", got " + py::repr(actions).cast<std::string>());
+  }
+  if (array.dtype().kind() != 'f') {
+    throw py::value_error(expected + ", got dtype " + dtype_text(array));
+  }
+  if (array.ndim() != 2 || static_cast<std::size_t>(array.shape(0)) != n || array.shape(1) != 2) {
+    throw py::value_error(expected + ", got shape " + shape_text(array));
+  }
+  // float32 (the action space's dtype) and float64 are read in place; other
+  // widths and strided arrays are converted first.
+  const bool contiguous = (array.flags() & py::array::c_style) != 0;
+  std::vector<double> speeds;
+  if (contiguous && array.dtype().is(py::dtype::of<float>())) {
+    speeds = widen<float>(array.data(), 2 * n);
+  } else if (contiguous && array.dtype().is(py::dtype::of<double>())) {
+    speeds = widen<double>(array.data(), 2 * n);
+  } else {
+    speeds = widen<double>(Floats::ensure(array).data(), 2 * n);
+  }
+  for (std::size_t k = 0; k < speeds.size(); ++k) {
+    if (!std::isfinite(speeds[k])) {
+      throw py::value_error("actions must be finite, got " + std::to_string(speeds[k]) + " for env " +
+                            std::to_string(k / 2));
+    }
+  }
+  return speeds;
+}
+
+/// Macro mode: actions as N int64s; raises ValueError unless an integer
+/// array of shape (N,) with values in [0, count).
+Integers macro_actions(const py::handle& actions, std::size_t n, std::size_t count) {
+  const auto array = py::array::ensure(actions);
+  const std::string expected = "macro actions must be an integer array of shape (" + std::to_string(n) +
+                               ",) with values in [0, " + std::to_string(count) + ")";
+  if (!array) {
+    throw py::value_error(expected + ", got " + py::repr(actions).cast<std::string>());
+  }
+  const char kind = array.dtype().kind();
+  if (kind != 'i' && kind != 'u') {
+    throw py::value_error(expected + ", got dtype " + dtype_text(array));
+  }
+  if (array.ndim() != 1 || static_cast<std::size_t>(array.shape(0)) != n) {
+    throw py::value_error(expected + ", got shape " + shape_text(array));
+  }
+  if (kind == 'u') {
+    const auto wide = py::array_t<std::uint64_t, py::array::c_style | py::array::forcecast>::ensure(array);
+    for (std::size_t i = 0; i < n; ++i) {
+      if (wide.data()[i] >= count) {
+        throw py::value_error(expected + ", got " + std::to_string(wide.data()[i]) + " for env " + std::to_string(i));
+      }
+    }
+  }
+  Integers values = Integers::ensure(array);
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::int64_t a = values.data()[i];
+    if (a < 0 || static_cast<std::uint64_t>(a) >= count) {
+      throw py::value_error(expected + ", got " + std::to_string(a) + " for env " + std::to_string(i));
+    }
+  }
+  return values;
+}
+
+/// NumPy arrays for one batch, and the VectorOutputs that point into them.
+struct BatchArrays {
+  py::array_t<float> observations;
+  py::array_t<std::uint8_t> images;
+  py::array_t<double> rewards;
+  py::array_t<bool> terminated;
+  py::array_t<bool> truncated;
+  py::array_t<std::int64_t> removed;
+  py::array_t<double> sim_time;
+  py::array_t<double> planning_seconds;
+  py::array_t<double> physics_seconds;
+  std::vector<std::string> macro_failures;
+  bool as_images = false;
+  env::VectorOutputs outputs;
+
+  /// `as_images`: the observations are images (observation="image");
+  /// `macro`: the macro-mode info too.
+  BatchArrays(const env::VectorEnv& v, bool images_wanted, bool macro) : as_images(images_wanted) {
+    const auto n = static_cast<py::ssize_t>(v.size());
+    const auto count = v.size();
+    if (as_images) {
+      const auto& c = v.config();
+      images = py::array_t<std::uint8_t>({n, py::ssize_t{c.image_height}, py::ssize_t{c.image_width}, py::ssize_t{3}});
+      outputs.images = {images.mutable_data(), count * v.image_size()};
+    } else {
+      observations = py::array_t<float>({n, static_cast<py::ssize_t>(v.observation_size())});
+      outputs.observations = {observations.mutable_data(), count * v.observation_size()};
+    }
+    rewards = py::array_t<double>(n);
+    terminated = py::array_t<bool>(n);
+    truncated = py::array_t<bool>(n);
+    removed = py::array_t<std::int64_t>(n);
+    sim_time = py::array_t<double>(n);
+    outputs.rewards = {rewards.mutable_data(), count};
+    // bool and int64 buffers take the flags (0 or 1) and counts C++ writes.
+    outputs.terminated = {reinterpret_cast<std::uint8_t*>(terminated.mutable_data()), count};
+    outputs.truncated = {reinterpret_cast<std::uint8_t*>(truncated.mutable_data()), count};
+    outputs.removed = {reinterpret_cast<std::uint64_t*>(removed.mutable_data()), count};
+    outputs.sim_time = {sim_time.mutable_data(), count};
+    if (macro) {
+      planning_seconds = py::array_t<double>(n);
+      physics_seconds = py::array_t<double>(n);
+      macro_failures.resize(count);
+      outputs.planning_seconds = {planning_seconds.mutable_data(), count};
+      outputs.physics_seconds = {physics_seconds.mutable_data(), count};
+      outputs.macro_failures = macro_failures;
+    }
+  }
+
+  py::object observation() const { return as_images ? py::object(images) : py::object(observations); }
+
+  /// The info arrays, keyed as the single env's info.
+  py::dict info(bool macro) const {
+    py::dict info;
+    info["removed"] = removed;
+    info["sim_time"] = sim_time;
+    if (macro) {
+      // An object array of str, as gymnasium.vector batches a str info.
+      py::array failures(py::dtype("O"), std::vector<py::ssize_t>{static_cast<py::ssize_t>(macro_failures.size())});
+      for (std::size_t i = 0; i < macro_failures.size(); ++i) {
+        failures[py::int_(i)] = py::str(macro_failures[i]);
+      }
+      info["macro_failure"] = failures;
+      info["planning_seconds"] = planning_seconds;
+      info["physics_seconds"] = physics_seconds;
+    }
+    return info;
+  }
+};
+
+bool image_observations(const std::string& observation) {
+  if (observation != "vector" && observation != "image") {
+    throw py::value_error("observation must be 'vector' or 'image', got '" + observation + "'");
+  }
+  return observation == "image";
+}
+
+}  // namespace
+
+void bind_vector_env(py::module_& m) {
+  py::class_<env::VectorEnv>(m, "VectorEnv",
+                             "num_envs C++ envs (terraclean.vector's core) stepped by num_threads C++ threads with "
+                             "the GIL released; an env whose episode ended is reset on its next step (NEXT_STEP).")
+      .def(py::init([](const std::vector<scenario::Scenario>& scenarios, const py::object& generator,
+                       std::size_t num_envs, std::size_t num_threads, const py::kwargs& settings) {
+             env::ScenarioSource source = scenario_source(scenarios, generator);
+             const env::EnvConfig config = env_config(settings);
+             py::gil_scoped_release release;
+             return std::make_unique<env::VectorEnv>(std::move(source), config, num_envs, num_threads);
+           }),
+           "scenarios"_a, "generator"_a = py::none(), py::kw_only(), "num_envs"_a, "num_threads"_a = 1,
+           "Takes Env's arguments (scenarios, generator, and EnvConfig's fields as keywords), and num_envs and "
+           "num_threads (capped at num_envs; 1 steps the envs in the calling thread).")
+      .def_property_readonly("num_envs", &env::VectorEnv::size)
+      .def_property_readonly("num_threads", &env::VectorEnv::threads)
+      .def_property_readonly("action_mode", [](const env::VectorEnv& v) { return macro_mode(v) ? "macro" : "velocity"; })
+      .def_property_readonly("action_count", &env::VectorEnv::action_count)
+      .def_property_readonly("image_shape", [](const env::VectorEnv& v) {
+        return py::make_tuple(v.config().image_height, v.config().image_width, 3);
+      })
+      .def_property_readonly("observation_names", [](const env::VectorEnv& v) { return v.layout().names; })
+      .def_property_readonly("autoreset_pending",
+                             [](const env::VectorEnv& v) {
+                               const auto pending = v.autoreset_pending();
+                               py::array_t<bool> flags(static_cast<py::ssize_t>(pending.size()));
+                               std::transform(pending.begin(), pending.end(), flags.mutable_data(),
+                                              [](std::uint8_t f) { return f != 0; });
+                               return flags;
+                             },
+                             "One bool per env: True where the next step resets the env (its episode ended).")
+      .def_property_readonly("autoreset_envs",
+                             [](const env::VectorEnv& v) {
+                               py::list envs;
+                               const auto pending = v.autoreset_pending();
+                               for (std::size_t i = 0; i < pending.size(); ++i) {
+                                 if (pending[i] != 0) {
+                                   envs.append(i);
+                                 }
+                               }
+                               return envs;
+                             },
+                             "The indices of the envs that the next step resets, as a list.")
+      .def(
+          "env", [](env::VectorEnv& v, std::size_t i) -> env::Env& { return v.env(i); }, "i"_a,
+          py::return_value_policy::reference_internal,
+          "Env i (a terraclean._core.Env), e.g. to render it; not to be stepped on its own.")
+      .def(
+          "reset",
+          [](env::VectorEnv& v, const py::handle& seeds, const py::object& mask, const std::string& observation) {
+            const bool images = image_observations(observation);
+            const Seeds seed_array = per_env<Seeds>(seeds, v.size(), "seeds");
+            BatchArrays batch(v, images, false);
+            const std::span<const std::uint64_t> seed_span(seed_array.data(), v.size());
+            if (mask.is_none()) {
+              py::gil_scoped_release release;
+              v.reset(seed_span, batch.outputs);
+            } else {
+              const auto mask_array = py::array::ensure(mask);
+              if (!mask_array || mask_array.dtype().kind() != 'b') {
+                throw py::value_error("mask must be a bool array of shape (" + std::to_string(v.size()) + ",)");
+              }
+              const Flags flags = per_env<Flags>(mask_array, v.size(), "mask");
+              py::gil_scoped_release release;
+              v.reset(seed_span, {flags.data(), v.size()}, batch.outputs);
+            }
+            return py::make_tuple(batch.observation(), batch.info(false));
+          },
+          "seeds"_a, "mask"_a = py::none(), "observation"_a = "vector",
+          "Resets env i with seeds[i] (uint64, shape (N,)); with a bool `mask`, only the envs where it is True "
+          "(their rows of the result; the other rows are undefined). Returns (observations, info): float32 "
+          "(N, size) observations, or uint8 (N, H, W, 3) RGB images with observation='image', and info arrays "
+          "removed and sim_time.")
+      .def(
+          "step",
+          [](env::VectorEnv& v, const py::handle& actions, const py::handle& autoreset_seeds,
+             const std::string& observation) {
+            if (macro_mode(v)) {
+              throw py::value_error("step() takes wheel speeds, in velocity mode; this VectorEnv is in macro mode: "
+                                    "use step_macro()");
+            }
+            const bool images = image_observations(observation);
+            const std::vector<double> speeds = wheel_actions(actions, v.size());
+            const Seeds seeds = per_env<Seeds>(autoreset_seeds, v.size(), "autoreset_seeds");
+            BatchArrays batch(v, images, false);
+            {
+              py::gil_scoped_release release;
+              v.step(speeds, {seeds.data(), v.size()}, batch.outputs);
+            }
+            return py::make_tuple(batch.observation(), batch.rewards, batch.terminated, batch.truncated,
+                                  batch.info(false));
+          },
+          "actions"_a, "autoreset_seeds"_a, "observation"_a = "vector",
+          "Velocity mode: float actions of shape (N, 2); env i steps, or, where its last step ended the episode, "
+          "is reset with autoreset_seeds[i] (reward 0, not terminated or truncated, the reset observation). "
+          "Returns (observations, rewards, terminated, truncated, info) as arrays.")
+      .def(
+          "step_macro",
+          [](env::VectorEnv& v, const py::handle& actions, const py::handle& autoreset_seeds,
+             const std::string& observation) {
+            if (!macro_mode(v)) {
+              throw py::value_error("step_macro() is for macro mode; this VectorEnv is in velocity mode: use step()");
+            }
+            const bool images = image_observations(observation);
+            const Integers indices = macro_actions(actions, v.size(), v.action_count());
+            const Seeds seeds = per_env<Seeds>(autoreset_seeds, v.size(), "autoreset_seeds");
+            BatchArrays batch(v, images, true);
+            {
+              py::gil_scoped_release release;
+              v.step_macro({indices.data(), v.size()}, {seeds.data(), v.size()}, batch.outputs);
+            }
+            return py::make_tuple(batch.observation(), batch.rewards, batch.terminated, batch.truncated,
+                                  batch.info(true));
+          },
+          "actions"_a, "autoreset_seeds"_a, "observation"_a = "vector",
+          "Macro mode: integer actions of shape (N,) in [0, action_count); otherwise as step(), with info also "
+          "holding macro_failure (str), planning_seconds and physics_seconds.")
+      .def(
+          "action_masks",
+          [](env::VectorEnv& v) {
+            if (!macro_mode(v)) {
+              throw py::value_error("action_masks() needs action_mode='macro'");
+            }
+            std::vector<std::uint8_t> masks(v.size() * v.action_count());
+            {
+              py::gil_scoped_release release;
+              v.action_masks(masks);
+            }
+            py::array_t<bool> flags({static_cast<py::ssize_t>(v.size()), static_cast<py::ssize_t>(v.action_count())});
+            std::transform(masks.begin(), masks.end(), flags.mutable_data(), [](std::uint8_t f) { return f != 0; });
+            return flags;
+          },
+          "Macro mode: bool (N, action_count), each env's Env.action_mask(), computed in the threads.");
+}
+
+}  // namespace terraclean::bindings
