@@ -27,7 +27,8 @@ struct SimulatedRun {
 };
 
 py::bytes run_png(const SimulatedRun& r, int width_px) {
-  return png_bytes(render::render_run(r.scenario, r.run, picture_options(width_px)));
+  const auto options = picture_options(width_px);
+  return png_bytes(without_gil([&] { return render::render_run(r.scenario, r.run, options); }));
 }
 
 }  // namespace
@@ -83,7 +84,11 @@ void bind_behavior(py::module_& m) {
       .def(
           "render",
           [](const SimulatedRun& r, const py::object& path, int width_px) {
-            render::save_png(render::render_run(r.scenario, r.run, picture_options(width_px)), fspath(path));
+            const auto options = picture_options(width_px);
+            const std::string file = fspath(path);
+            without_gil([&] {
+              render::save_png(render::render_run(r.scenario, r.run, options), file);
+            });
           },
           "path"_a, "width"_a = 800, "Draw the final state and the robot's trajectory into a PNG.")
       .def("png", &run_png, "width"_a = 800)

@@ -43,7 +43,8 @@ py::array_t<double> points(const std::vector<geometry::Vec2>& path) {
 }
 
 py::bytes plan_png(const PlannedScenario& planned, int width_px) {
-  return png_bytes(render::render_plan(planned.scenario, planned.plan, picture_options(width_px)));
+  const auto options = picture_options(width_px);
+  return png_bytes(without_gil([&] { return render::render_plan(planned.scenario, planned.plan, options); }));
 }
 
 planning::PlannerConfig config_for(int algorithm, double angle_step_deg, const std::optional<double>& grid) {
@@ -132,7 +133,11 @@ void bind_planning(py::module_& m) {
       .def(
           "render",
           [](const PlannedScenario& p, const py::object& path, int width_px) {
-            render::save_png(render::render_plan(p.scenario, p.plan, picture_options(width_px)), fspath(path));
+            const auto options = picture_options(width_px);
+            const std::string file = fspath(path);
+            without_gil([&] {
+              render::save_png(render::render_plan(p.scenario, p.plan, options), file);
+            });
           },
           "path"_a, "width"_a = 800,
           "Draw the plan over the scenario into a PNG: corridors, start places with F_MR, paths, pushes, and the "

@@ -21,8 +21,11 @@ void bind_render(py::module_& /*module*/) {
       .def(
           "render",
           [](const scenario::Scenario& s, const py::object& path, int width_px, bool labels) {
-            const cv::Mat image = render::render_scenario(s, picture_options(width_px, labels));
-            render::save_png(image, fspath(path));
+            const auto options = picture_options(width_px, labels);
+            const std::string file = fspath(path);
+            without_gil([&] {
+              render::save_png(render::render_scenario(s, options), file);
+            });
           },
           "path"_a, "width"_a = 800, "labels"_a = true,
           "Draw the scenario from above into a PNG file: floor, boundary line, objects with ids, robot with "
@@ -30,14 +33,16 @@ void bind_render(py::module_& /*module*/) {
       .def(
           "png",
           [](const scenario::Scenario& s, int width_px, bool labels) {
-            return png_bytes(render::render_scenario(s, picture_options(width_px, labels)));
+            const auto options = picture_options(width_px, labels);
+            return png_bytes(without_gil([&] { return render::render_scenario(s, options); }));
           },
           "width"_a = 800, "labels"_a = true, "The picture as PNG bytes.")
       .def("_repr_png_", [](const scenario::Scenario& s) { return png_bytes(render::render_scenario(s, picture_options(480))); })
       .def(
           "image",
           [](const scenario::Scenario& s, int width_px, bool labels) {
-            const cv::Mat bgr = render::render_scenario(s, picture_options(width_px, labels));
+            const auto options = picture_options(width_px, labels);
+            const cv::Mat bgr = without_gil([&] { return render::render_scenario(s, options); });
             py::array_t<std::uint8_t> rgb({bgr.rows, bgr.cols, 3});
             cv::Mat view(bgr.rows, bgr.cols, CV_8UC3, rgb.mutable_data());
             cv::cvtColor(bgr, view, cv::COLOR_BGR2RGB);

@@ -26,6 +26,14 @@ render::TopDownOptions picture_options(int width_px, bool labels = true);
 /// TypeError naming an unknown key or a value of the wrong type.
 scenario::GeneratorOptions generator_options(const pybind11::dict& kwargs);
 
+/// Runs `work`, which must touch no Python object, with the GIL released,
+/// so that other Python threads run while C++ draws, plans or steps.
+template <class Work>
+auto without_gil(Work&& work) {
+  pybind11::gil_scoped_release release;
+  return work();
+}
+
 /// `image` encoded as PNG bytes.
 pybind11::bytes png_bytes(const cv::Mat& image);
 
