@@ -1,12 +1,29 @@
 #!/usr/bin/env python3
 """Steps per second of terraclean/TerritoryCleaning-v0 against Gymnasium's
-LunarLander-v3 (pybox2d), in the same run: random actions, no rendering, one
-core, episodes reset as they end.
+LunarLander-v3 (pybox2d), and of terraclean's native vector env against the
+single env, in the same run: random actions, no rendering, episodes reset as
+they end.
 
     .venv/bin/pip install ".[bench]"      # Box2D and pygame for LunarLander
     .venv/bin/python bench/env_throughput.py [--steps 20000] [--repeats 5]
+                                             [--num-envs 8] [--threads 2]
 
-Prints the median steps per second of each and their ratio.
+Prints the median steps per second of each and their ratios:
+
+- the single env (``gymnasium.make``) and LunarLander-v3, on one core;
+- ``terraclean.vector.TerritoryCleaningVectorEnv`` with ``--num-envs`` envs
+  stepped by ``--threads`` C++ threads (the calling thread is one of them);
+- ``gymnasium.vector.SyncVectorEnv`` over the same number of single envs, the
+  slower baseline (one Python call per env per step, one core).
+
+For a fair comparison, every contender takes the same total number of env
+steps (``--steps``; a vector env takes ``--steps / --num-envs`` batch steps
+and counts ``N`` env steps per batch), on the same scenario, with random
+actions drawn from its action space before the clock starts, so that
+sampling is not timed; episode resets (the vector envs' autoresets) are
+timed in all of them. The default of 8 envs is a common batch size for
+on-policy training and enough for the threads to have work to share; more
+envs amortise the per-batch Python cost further.
 """
 
 from __future__ import annotations
@@ -16,8 +33,12 @@ import statistics
 import time
 
 import gymnasium
+from gymnasium.vector import AutoresetMode, SyncVectorEnv
 
 import terraclean  # noqa: F401  (registers the env)
+from terraclean.vector import TerritoryCleaningVectorEnv
+
+ENV_ID = "terraclean/TerritoryCleaning-v0"
 
 
 def steps_per_second(env_id: str, steps: int, seed: int) -> float:
@@ -35,19 +56,57 @@ def steps_per_second(env_id: str, steps: int, seed: int) -> float:
     return steps / elapsed
 
 
+def vector_steps_per_second(envs: gymnasium.vector.VectorEnv, steps: int, seed: int) -> float:
+    """Env steps per second (batch steps times num_envs); the vector env autoresets."""
+    batches = max(1, steps // envs.num_envs)
+    envs.reset(seed=seed)
+    envs.action_space.seed(seed)
+    actions = [envs.action_space.sample() for _ in range(batches)]
+    began = time.perf_counter()
+    for action in actions:
+        envs.step(action)
+    elapsed = time.perf_counter() - began
+    envs.close()
+    return batches * envs.num_envs / elapsed
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--steps", type=int, default=20000)
     parser.add_argument("--repeats", type=int, default=5)
+    parser.add_argument("--num-envs", type=int, default=8, help="envs in each vector env (default 8)")
+    parser.add_argument("--threads", type=int, default=2, help="C++ threads of the native vector env (default 2)")
     args = parser.parse_args()
-    ours, lunar = [], []
+    ours, lunar, native, sync = [], [], [], []
     for repeat in range(args.repeats):
-        ours.append(steps_per_second("terraclean/TerritoryCleaning-v0", args.steps, repeat))
+        ours.append(steps_per_second(ENV_ID, args.steps, repeat))
         lunar.append(steps_per_second("LunarLander-v3", args.steps, repeat))
+        native.append(
+            vector_steps_per_second(
+                TerritoryCleaningVectorEnv(args.num_envs, num_threads=args.threads), args.steps, repeat
+            )
+        )
+        sync.append(
+            vector_steps_per_second(
+                SyncVectorEnv(
+                    [lambda: gymnasium.make(ENV_ID) for _ in range(args.num_envs)],
+                    autoreset_mode=AutoresetMode.NEXT_STEP,
+                ),
+                args.steps,
+                repeat,
+            )
+        )
     ours_median, lunar_median = statistics.median(ours), statistics.median(lunar)
+    native_median, sync_median = statistics.median(native), statistics.median(sync)
     print(f"terraclean/TerritoryCleaning-v0: {ours_median:10.0f} steps/s (median of {args.repeats})")
     print(f"LunarLander-v3:                  {lunar_median:10.0f} steps/s")
     print(f"ratio: {ours_median / lunar_median:.2f}x")
+    native_label = f"TerritoryCleaningVectorEnv ({args.num_envs} envs, {args.threads} threads):"
+    sync_label = f"SyncVectorEnv ({args.num_envs} single envs):"
+    width = max(len(native_label), len(sync_label))
+    print(f"{native_label:<{width}} {native_median:10.0f} env steps/s, {native_median / ours_median:.2f}x the single env")
+    print(f"{sync_label:<{width}} {sync_median:10.0f} env steps/s, {sync_median / ours_median:.2f}x the single env")
+    print(f"native vector env / SyncVectorEnv: {native_median / sync_median:.2f}x")
 
 
 if __name__ == "__main__":
