@@ -1,7 +1,4 @@
-"""Policies for terraclean's Gymnasium environments.
-
-Every policy has ``act(observation, info) -> action`` and ``reset(seed)``,
-and says which action mode it uses in ``action_mode``.
+"""The paper's primitive behaviour model as a policy, and its demo.
 
 >>> import gymnasium, terraclean
 >>> env = gymnasium.make("terraclean/TerritoryCleaningMacro-v0")
@@ -93,7 +90,3 @@ def demo_heuristic(
         f"{info['removed']} removed, total reward {total:+.2f}"
     )
     return total
-
-
-if __name__ == "__main__":
-    demo_heuristic(seed=0)
