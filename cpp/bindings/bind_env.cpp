@@ -66,6 +66,7 @@ py::dict step_info(const env::StepResult& result) {
   py::dict info;
   info["removed"] = result.removed;
   info["sim_time"] = result.sim_time;
+  info["path_length"] = result.path_length;
   return info;
 }
 
@@ -161,6 +162,8 @@ void bind_env(py::module_& m) {
             }
             py::dict info = step_info(result);
             info["macro_failure"] = result.macro_failure;
+            info["pushes_attempted"] = result.pushes_attempted;
+            info["pushes_succeeded"] = result.pushes_succeeded;
             info["planning_seconds"] = result.planning_seconds;
             info["physics_seconds"] = result.physics_seconds;
             return step_tuple(result, info);

@@ -131,6 +131,9 @@ struct BatchArrays {
   py::array_t<bool> truncated;
   py::array_t<std::int64_t> removed;
   py::array_t<double> sim_time;
+  py::array_t<double> path_length;
+  py::array_t<std::int64_t> pushes_attempted;
+  py::array_t<std::int64_t> pushes_succeeded;
   py::array_t<double> planning_seconds;
   py::array_t<double> physics_seconds;
   std::vector<std::string> macro_failures;
@@ -161,7 +164,13 @@ struct BatchArrays {
     outputs.truncated = {reinterpret_cast<std::uint8_t*>(truncated.mutable_data()), count};
     outputs.removed = {reinterpret_cast<std::uint64_t*>(removed.mutable_data()), count};
     outputs.sim_time = {sim_time.mutable_data(), count};
+    path_length = py::array_t<double>(n);
+    outputs.path_length = {path_length.mutable_data(), count};
     if (macro) {
+      pushes_attempted = py::array_t<std::int64_t>(n);
+      pushes_succeeded = py::array_t<std::int64_t>(n);
+      outputs.pushes_attempted = {reinterpret_cast<std::uint64_t*>(pushes_attempted.mutable_data()), count};
+      outputs.pushes_succeeded = {reinterpret_cast<std::uint64_t*>(pushes_succeeded.mutable_data()), count};
       planning_seconds = py::array_t<double>(n);
       physics_seconds = py::array_t<double>(n);
       macro_failures.resize(count);
@@ -178,7 +187,10 @@ struct BatchArrays {
     py::dict info;
     info["removed"] = removed;
     info["sim_time"] = sim_time;
+    info["path_length"] = path_length;
     if (macro) {
+      info["pushes_attempted"] = pushes_attempted;
+      info["pushes_succeeded"] = pushes_succeeded;
       // An object array of str, as gymnasium.vector batches a str info.
       py::array failures(py::dtype("O"), std::vector<py::ssize_t>{static_cast<py::ssize_t>(macro_failures.size())});
       for (std::size_t i = 0; i < macro_failures.size(); ++i) {

@@ -133,7 +133,9 @@ class TerritoryCleaningEnv(gymnasium.Env):
     ## Episode Termination
     ``terminated`` when every object is out; ``truncated`` when the
     scenario's ``time_limit`` (120 s for Kegelring) has passed. ``info`` has
-    ``removed`` and ``sim_time`` [s]; in macro mode also ``macro_failure``
+    ``removed``, ``sim_time`` [s] and ``path_length`` (the robot's travel
+    this episode [m]); in macro mode also ``pushes_attempted`` and
+    ``pushes_succeeded`` (this episode), and ``macro_failure``
     (why a macro did not push: ``""``, ``object_absent``,
     ``no_clear_corridor``, ``start_outside``, ``start_blocked``, ``no_path``,
     ``objects_moved``, ``approach_timeout``, ``push_failed`` or
@@ -208,7 +210,7 @@ class TerritoryCleaningEnv(gymnasium.Env):
         vector = self._core.reset(episode_seed)
         if self.render_mode == "human":
             self.render()
-        return self._observe(vector), {"removed": 0, "sim_time": 0.0}
+        return self._observe(vector), {"removed": 0, "sim_time": 0.0, "path_length": 0.0}
 
     def step(self, action):
         # The C++ side checks the shape, dtype and range.

@@ -42,7 +42,7 @@ __all__ = ["TerritoryCleaningVectorEnv"]
 # Keyword arguments of TerritoryCleaningEnv that are Python-side choices, not C++ settings.
 _PYTHON_ONLY = ("observation", "render_mode")
 # The info keys of a reset (and of an autoreset row), as the single env gives them.
-_RESET_INFO = ("removed", "sim_time")
+_RESET_INFO = ("removed", "sim_time", "path_length")
 # Wall-clock times of a macro step: kept out of info (which is the same for the same seeds and actions).
 _TIMING = ("planning_seconds", "physics_seconds")
 # The largest episode seed + 1, as TerritoryCleaningEnv draws them.
@@ -114,8 +114,9 @@ class TerritoryCleaningVectorEnv(gymnasium.vector.VectorEnv):
 
     ## Info
     A dict of arrays with a boolean mask per key, as Gymnasium's vector envs
-    give it: ``removed`` and ``sim_time`` for every env; in macro mode also
-    ``macro_failure`` for the envs that stepped (not those that were reset).
+    give it: ``removed``, ``sim_time`` and ``path_length`` for every env; in
+    macro mode also ``macro_failure``, ``pushes_attempted`` and
+    ``pushes_succeeded`` for the envs that stepped (not those that were reset).
     After each macro step, ``step_timing`` holds the wall-clock
     ``planning_seconds`` and ``physics_seconds`` of every env (0 where it
     was reset), kept out of ``info`` as the single env keeps them.

@@ -47,6 +47,9 @@ TEST(EnvMacro, PrimitiveActionsClearKegelringForEverySeed) {
     }
     EXPECT_TRUE(result.terminated) << "seed " << seed << " removed " << result.removed;
     EXPECT_EQ(steps, 8) << "seed " << seed;
+    EXPECT_EQ(result.pushes_attempted, 8u);
+    EXPECT_EQ(result.pushes_succeeded, 8u);
+    EXPECT_GT(result.path_length, 1.0) << "eight pushes on a 1.2 m ring";
     EXPECT_LT(result.sim_time, env.scenario().time_limit);
   }
 }

@@ -32,7 +32,7 @@ def test_observations_lie_in_their_space():
     env = gymnasium.make(ENV_ID)
     observation, info = env.reset(seed=1)
     assert observation.dtype == np.float32 and env.observation_space.contains(observation)
-    assert info == {"removed": 0, "sim_time": 0.0}
+    assert info == {"removed": 0, "sim_time": 0.0, "path_length": 0.0}
     for _ in range(50):
         observation, reward, terminated, truncated, info = env.step(env.action_space.sample())
         assert env.observation_space.contains(observation)

@@ -114,6 +114,9 @@ std::vector<float> Env::reset(std::uint64_t seed) {
   options.seed = seed;
   simulator_ = std::make_unique<sim::Simulator>(*scenario_, options);
   substeps_ = std::max(1, static_cast<int>(std::lround(config_.control_period / simulator_->time_step())));
+  path_length_ = 0.0;
+  pushes_attempted_ = 0;
+  pushes_succeeded_ = 0;
   outside_.assign(scenario_->objects.size(), false);
   for (std::size_t i = 0; i < outside_.size(); ++i) {
     outside_[i] = scenario_->territory.disc_outside(scenario_->objects[i].disc());
@@ -152,14 +155,20 @@ StepResult Env::step(double left, double right) {
   StepResult result;
   double outside_time = 0.0;
   for (int k = 0; k < substeps_; ++k) {
-    simulator_->step(command);
-    if (simulator_->robot_outside()) {
-      outside_time += simulator_->time_step();
-    }
+    physics_step(command, result, outside_time);
   }
-  result.physics_steps = static_cast<std::size_t>(substeps_);
   score(result, substeps_ * simulator_->time_step(), outside_time);
   return result;
+}
+
+void Env::physics_step(const sim::WheelCommand& command, StepResult& result, double& outside_time) {
+  const Vec2 before = simulator_->robot().pose.position;
+  simulator_->step(command);
+  ++result.physics_steps;
+  path_length_ += (simulator_->robot().pose.position - before).norm();
+  if (simulator_->robot_outside()) {
+    outside_time += simulator_->time_step();
+  }
 }
 
 void Env::score(StepResult& result, double elapsed, double outside_time) {
@@ -181,6 +190,9 @@ void Env::score(StepResult& result, double elapsed, double outside_time) {
   }
   result.sim_time = simulator_->time();
   result.truncated = !result.terminated && result.sim_time >= scenario_->time_limit - 1e-9;
+  result.path_length = path_length_;
+  result.pushes_attempted = pushes_attempted_;
+  result.pushes_succeeded = pushes_succeeded_;
   result.observation = observe();
 }
 

@@ -91,23 +91,16 @@ StepResult Env::step_macro(std::size_t action) {
   result.planning_seconds = seconds_since(planning_began);
 
   const auto physics_began = Clock::now();
-  const double dt = simulator_->time_step();
   double outside_time = 0.0;
-  const auto advance = [&](const sim::WheelCommand& command) {
-    simulator_->step(command);
-    ++result.physics_steps;
-    if (simulator_->robot_outside()) {
-      outside_time += dt;
-    }
-  };
   if (!push) {
     // The robot waits one control period; where no path can start from its
     // place, it backs away instead, as the executive does.
     const double back = valid_start(*scenario_, *simulator_) ? 0.0 : -config_.executive.control.back_off_speed;
     for (int k = 0; k < substeps_; ++k) {
-      advance({back, back});
+      physics_step({back, back}, result, outside_time);
     }
   } else {
+    ++pushes_attempted_;
     behavior::PushSkill skill(scenario_->robot, config_.executive.skill());
     behavior::SimPerception perception(*simulator_);
     behavior::WorldView view = perception.observe();
@@ -119,17 +112,19 @@ StepResult Env::step_macro(std::size_t action) {
       }
       const std::optional<control::WheelSpeeds> wheels = skill.update(view);
       if (!wheels) {
-        if (skill.status() != behavior::SkillStatus::succeeded) {
+        if (skill.status() == behavior::SkillStatus::succeeded) {
+          ++pushes_succeeded_;
+        } else {
           result.macro_failure = std::string(behavior::to_string(skill.status()));
         }
         break;
       }
-      advance({wheels->left, wheels->right});
+      physics_step({wheels->left, wheels->right}, result, outside_time);
       view = perception.observe();
     }
   }
   result.physics_seconds = seconds_since(physics_began);
-  score(result, static_cast<double>(result.physics_steps) * dt, outside_time);
+  score(result, static_cast<double>(result.physics_steps) * simulator_->time_step(), outside_time);
   return result;
 }
 

@@ -333,6 +333,9 @@ void VectorEnv::check_outputs(const VectorOutputs& out) const {
   check_size(out.truncated, n, "truncated");
   check_size(out.removed, n, "removed");
   check_size(out.sim_time, n, "sim_time");
+  check_size(out.path_length, n, "path_length");
+  check_size(out.pushes_attempted, n, "pushes_attempted");
+  check_size(out.pushes_succeeded, n, "pushes_succeeded");
   check_size(out.physics_steps, n, "physics_steps");
   check_size(out.planning_seconds, n, "planning_seconds");
   check_size(out.physics_seconds, n, "physics_seconds");
@@ -372,6 +375,9 @@ void VectorEnv::reset_one(std::size_t i, std::uint64_t seed, const VectorOutputs
   put(out.planning_seconds, i, 0.0);
   put(out.physics_seconds, i, 0.0);
   put(out.macro_failures, i, std::string());
+  put(out.path_length, i, 0.0);
+  put(out.pushes_attempted, i, std::uint64_t{0});
+  put(out.pushes_succeeded, i, std::uint64_t{0});
   pending_[i] = 0;
 }
 
@@ -392,6 +398,9 @@ void VectorEnv::write_row(std::size_t i, const StepResult& result, const VectorO
   put(out.planning_seconds, i, result.planning_seconds);
   put(out.physics_seconds, i, result.physics_seconds);
   put(out.macro_failures, i, result.macro_failure);
+  put(out.path_length, i, result.path_length);
+  put(out.pushes_attempted, i, static_cast<std::uint64_t>(result.pushes_attempted));
+  put(out.pushes_succeeded, i, static_cast<std::uint64_t>(result.pushes_succeeded));
   pending_[i] = static_cast<std::uint8_t>(result.terminated || result.truncated);
 }
 

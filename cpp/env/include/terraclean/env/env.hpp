@@ -82,6 +82,9 @@ struct StepResult {
   double planning_seconds = 0.0;  ///< Macro mode: CPU time spent planning this step [s, wall clock].
   double physics_seconds = 0.0;   ///< Macro mode: time spent in control and physics this step [s, wall clock].
   std::size_t physics_steps = 0;  ///< Simulator steps taken this step.
+  double path_length = 0.0;       ///< Distance the robot's centre travelled this episode so far [m].
+  std::size_t pushes_attempted = 0;  ///< Macro mode, this episode so far: macros whose Conditions 1-3 held.
+  std::size_t pushes_succeeded = 0;  ///< Macro mode, this episode so far: those that pushed their object out.
 };
 
 /// Observation (float32, coordinates relative to the territory's bounding-box
@@ -154,6 +157,10 @@ class Env {
   /// Rewards and episode ends after simulator steps that took `elapsed`
   /// simulated seconds, `outside_time` of them with the robot fully outside.
   void score(StepResult& result, double elapsed, double outside_time);
+  /// One simulator step with `command`: counts it in `result`, adds the
+  /// time fully outside to `outside_time` [s] and the distance travelled to
+  /// the episode's path length.
+  void physics_step(const sim::WheelCommand& command, StepResult& result, double& outside_time);
   class Macro;
 
   ScenarioSource source_;
@@ -163,6 +170,9 @@ class Env {
   std::unique_ptr<sim::Simulator> simulator_;
   std::vector<bool> outside_;
   int substeps_ = 1;
+  double path_length_ = 0.0;
+  std::size_t pushes_attempted_ = 0;
+  std::size_t pushes_succeeded_ = 0;
   std::unique_ptr<Macro> macro_;
 };
 

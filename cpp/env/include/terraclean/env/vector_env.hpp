@@ -39,6 +39,9 @@ struct VectorOutputs {
   std::span<double> planning_seconds{};      ///< N, macro mode [s, wall clock].
   std::span<double> physics_seconds{};       ///< N, macro mode [s, wall clock].
   std::span<std::string> macro_failures{};   ///< N, macro mode: StepResult::macro_failure.
+  std::span<double> path_length{};           ///< N: StepResult::path_length [m].
+  std::span<std::uint64_t> pushes_attempted{};  ///< N, macro mode: StepResult::pushes_attempted.
+  std::span<std::uint64_t> pushes_succeeded{};  ///< N, macro mode: StepResult::pushes_succeeded.
 };
 
 /// N Envs built from one ScenarioSource and EnvConfig, and the threads that
