@@ -8,6 +8,7 @@ add_library(terraclean_planning
   src/grid_astar.cpp
   src/path_finder.cpp
   src/planner.cpp
+  src/naive_push.cpp
   src/plan_summary.cpp)
 add_library(terraclean::planning ALIAS terraclean_planning)
 target_include_directories(terraclean_planning PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -40,6 +40,14 @@ std::vector<double> rotation_order(double step) {
   return rotations;
 }
 
+double polyline_length(const std::vector<Vec2>& points) {
+  double length = 0.0;
+  for (std::size_t k = 1; k < points.size(); ++k) {
+    length += (points[k] - points[k - 1]).norm();
+  }
+  return length;
+}
+
 std::string describe_number(double value) {
   std::ostringstream text;
   text.precision(4);
@@ -94,6 +102,9 @@ class Planner::Session {
 
   /// Throws PreconditionError unless Algorithm 1 or 2 may run on the current state.
   void check_preconditions() {
+    if (!config_.check_preconditions) {
+      return;
+    }
     const std::vector<std::size_t> alive = alive_objects();
     if (config_.algorithm == Algorithm::single_object && alive.size() != 1) {
       throw PreconditionError("one_object", "Algorithm 1 needs exactly one object on the territory, found " +
@@ -125,6 +136,7 @@ class Planner::Session {
     Decision decision;
     const std::size_t expansions_before = finder_.expansions();
     const std::vector<std::size_t> order = objects_by_distance();
+    double best_cost = 0.0;
     for (std::size_t rank = 0; rank < order.size(); ++rank) {
       if (stop && stop()) {
         stopped = true;
@@ -134,9 +146,19 @@ class Planner::Session {
       FailureReason reason = FailureReason::no_clear_corridor;
       const bool only_minimal = config_.algorithm != Algorithm::primitive;
       if (auto push = search(i, only_minimal, reason, decision.candidates)) {
-        decision.push = std::move(push);
-        decision.object_index = i;
-        break;
+        if (config_.order == ObjectOrder::nearest) {
+          decision.push = std::move(push);
+          decision.object_index = i;
+          break;
+        }
+        // Cheapest first; a tie keeps the nearer object.
+        const double cost = polyline_length(push->path) + push->corridor_length;
+        if (!decision.push || cost < best_cost) {
+          best_cost = cost;
+          decision.push = std::move(push);
+          decision.object_index = i;
+        }
+        continue;
       }
       decision.failures.push_back({objects_[i].id, reason});
     }
@@ -287,6 +309,9 @@ Planner::Planner(PlannerConfig config) : config_(config) {
   const int number = static_cast<int>(config.algorithm);
   if (number < 1 || number > 3) {
     throw std::invalid_argument("algorithm must be 1, 2 or 3, got " + std::to_string(number));
+  }
+  if (config.order != ObjectOrder::nearest && config.order != ObjectOrder::cost) {
+    throw std::invalid_argument("order must be nearest or cost, got " + std::to_string(static_cast<int>(config.order)));
   }
   session_ = std::make_unique<Session>(config_);
 }

@@ -21,6 +21,12 @@
 
 namespace terraclean::planning {
 
+/// Which object is pushed next, among those that can be pushed.
+enum class ObjectOrder {
+  nearest,  ///< The paper's rule: the nearest object (to the robot's centre) that can be pushed.
+  cost,     ///< The cheapest: least path length to its start place plus push (corridor) length.
+};
+
 /// Planner settings. The defaults are those of `terraclean plan`.
 struct PlannerConfig {
   /// Which of the paper's algorithms to run.
@@ -29,6 +35,13 @@ struct PlannerConfig {
   double angle_step = 5.0 * std::numbers::pi / 180.0;
   /// A* cell size [m]; 0 picks default_grid_resolution().
   double grid_resolution = 0.0;
+  /// The order objects are chosen in. With `cost`, every object is
+  /// searched at each decision, not only up to the first that can be pushed.
+  ObjectOrder order = ObjectOrder::nearest;
+  /// Algorithms 1 and 2 check their precondition and throw
+  /// PreconditionError; false runs their search without it (a policy
+  /// variant: T_min only, whatever the layout).
+  bool check_preconditions = true;
 };
 
 /// The default A* cell size [m]: 1 cm, or the territory's scale (the larger
