@@ -92,6 +92,23 @@ std::size_t macro_action(const py::handle& action, std::size_t count) {
   return static_cast<std::size_t>(value);
 }
 
+/// The planner settings of a policy variant: `algorithm` 1-3 and `order`
+/// "nearest" or "cost", without the precondition check (a policy runs
+/// Algorithm 2's search on any layout).
+planning::PlannerConfig variant(int algorithm, const std::string& order) {
+  if (algorithm < 1 || algorithm > 3) {
+    throw py::value_error("algorithm must be 1, 2 or 3, got " + std::to_string(algorithm));
+  }
+  if (order != "nearest" && order != "cost") {
+    throw py::value_error("order must be 'nearest' or 'cost', got '" + order + "'");
+  }
+  planning::PlannerConfig config;
+  config.algorithm = static_cast<planning::Algorithm>(algorithm);
+  config.order = order == "cost" ? planning::ObjectOrder::cost : planning::ObjectOrder::nearest;
+  config.check_preconditions = false;
+  return config;
+}
+
 }  // namespace
 
 void bind_env(py::module_& m) {
@@ -184,15 +201,23 @@ void bind_env(py::module_& m) {
           "Macro mode: a bool per action, True where the push is possible now.")
       .def(
           "primitive_action",
-          [](env::Env& e) -> py::object {
-            std::optional<std::size_t> action;
-            {
-              py::gil_scoped_release release;
-              action = e.primitive_action();
-            }
+          [](env::Env& e, int algorithm, const std::string& order) -> py::object {
+            const planning::PlannerConfig search = variant(algorithm, order);
+            const auto action = without_gil([&] { return e.primitive_action(search); });
             return action ? py::object(py::int_(*action)) : py::object(py::none());
           },
-          "Macro mode: the paper's model's choice now, or None when nothing can be pushed.")
+          "algorithm"_a = 3, "order"_a = "nearest",
+          "Macro mode: the paper's model's choice now (or its variant: algorithm 2 searches T_min only; order "
+          "'cost' takes the cheapest push), or None when nothing can be pushed.")
+      .def(
+          "present",
+          [](const env::Env& e) {
+            const std::vector<std::uint8_t> flags = e.present();
+            py::array_t<bool> present(static_cast<py::ssize_t>(flags.size()));
+            std::transform(flags.begin(), flags.end(), present.mutable_data(), [](std::uint8_t f) { return f != 0; });
+            return present;
+          },
+          "One bool per object slot: True while its object is on the territory.")
       .def("image", &image_array, "The image observation: (image_height, image_width, 3) uint8, RGB.")
       .def(
           "render",
@@ -209,7 +234,17 @@ void bind_env(py::module_& m) {
 
   py::class_<env::PrimitiveController>(m, "PrimitiveController",
                                        "The executive following the paper's model on a velocity-mode Env.")
-      .def(py::init<>())
+      .def(py::init([](int algorithm, const std::string& order, const std::string& strategy) {
+             if (strategy != "primitive" && strategy != "naive") {
+               throw py::value_error("strategy must be 'primitive' or 'naive', got '" + strategy + "'");
+             }
+             behavior::ExecutiveConfig config;
+             config.planner = variant(algorithm, order);
+             config.strategy = strategy == "naive" ? behavior::Strategy::naive : behavior::Strategy::primitive;
+             return env::PrimitiveController(config);
+           }),
+           "algorithm"_a = 3, "order"_a = "nearest", "strategy"_a = "primitive",
+           "strategy 'naive' is the NaiveNearest baseline (no planner checks).")
       .def("reset", &env::PrimitiveController::reset, "env"_a, py::keep_alive<1, 2>(),
            "Start on env's current episode (after env.reset()).")
       .def(
@@ -228,7 +263,11 @@ void bind_env(py::module_& m) {
           "env"_a, "Wheel speeds in [-1, 1] for env's current state (float32, shape (2,)).")
       .def_property_readonly("outcome",
                              [](const env::PrimitiveController& c) { return behavior::to_string(c.result().outcome); })
-      .def_property_readonly("reason", [](const env::PrimitiveController& c) { return c.result().reason; });
+      .def_property_readonly("reason", [](const env::PrimitiveController& c) { return c.result().reason; })
+      .def_property_readonly("pushes_attempted",
+                             [](const env::PrimitiveController& c) { return c.result().pushes_attempted; })
+      .def_property_readonly("pushes_succeeded",
+                             [](const env::PrimitiveController& c) { return c.result().pushes_succeeded; });
 
   m.def(
       "encode_png",

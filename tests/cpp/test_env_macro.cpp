@@ -54,6 +54,54 @@ TEST(EnvMacro, PrimitiveActionsClearKegelringForEverySeed) {
   }
 }
 
+/// Steps the model's variant `search` until the episode ends or it finds no
+/// push; returns the last result.
+StepResult run_variant(Env& env, const planning::PlannerConfig& search, std::vector<std::size_t>& actions) {
+  StepResult result;
+  while (!result.terminated && !result.truncated) {
+    const auto action = env.primitive_action(search);
+    if (!action) {
+      break;
+    }
+    actions.push_back(*action);
+    result = env.step_macro(*action);
+    EXPECT_EQ(result.macro_failure, "") << "action " << *action;
+  }
+  return result;
+}
+
+TEST(EnvMacro, TheCostOrderedModelClearsKegelring) {
+  Env env(kegelring(), macro_config());
+  planning::PlannerConfig cost;
+  cost.order = planning::ObjectOrder::cost;
+  for (std::uint64_t seed = 0; seed < 5; ++seed) {
+    env.reset(seed);
+    std::vector<std::size_t> actions;
+    EXPECT_TRUE(run_variant(env, cost, actions).terminated) << "seed " << seed;
+  }
+}
+
+TEST(EnvMacro, Algorithm2AlonePushesAlongTMinOnly) {
+  // Without the rotating search, a can that a push has nudged into its
+  // neighbour's corridor may be left: Algorithm 2 alone does not always
+  // clear the ring, which is what the comparison is to show.
+  Env env(kegelring(), macro_config());
+  planning::PlannerConfig minimal;
+  minimal.algorithm = planning::Algorithm::minimal;
+  minimal.check_preconditions = false;
+  std::size_t removed = 0;
+  for (std::uint64_t seed = 0; seed < 10; ++seed) {
+    env.reset(seed);
+    std::vector<std::size_t> actions;
+    removed += run_variant(env, minimal, actions).removed;
+    for (const std::size_t action : actions) {
+      EXPECT_EQ(action % 8, 0u) << "bin 0 is T_min";
+    }
+  }
+  RecordProperty("removed_of_80", static_cast<int>(removed));
+  EXPECT_GE(removed, 50u);  // 60 measured
+}
+
 TEST(EnvMacro, EveryUnmaskedActionPushesAndEveryMaskedOneFailsItsConditions) {
   Env probe(kegelring(), macro_config());
   probe.reset(3);

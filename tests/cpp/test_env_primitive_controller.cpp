@@ -38,6 +38,23 @@ TEST(PrimitiveController, ClearsKegelringWithinTheTimeLimitForNearlyEverySeed) {
   EXPECT_GE(cleared, 19) << failures;
 }
 
+TEST(PrimitiveController, TheNaiveStrategyDrivesStraightAtTheNearestObject) {
+  // One can: the naive baseline clears it like the model does.
+  const auto scenario = scenario::load_scenario("fig7");
+  Env env({{scenario}, std::nullopt}, {});
+  behavior::ExecutiveConfig naive;
+  naive.strategy = behavior::Strategy::naive;
+  PrimitiveController controller(naive);
+  int removed = 0;
+  for (std::uint64_t seed = 0; seed < 3; ++seed) {
+    env.reset(seed);
+    removed += static_cast<int>(run_episode(env, controller).removed);
+  }
+  RecordProperty("fig7_naive_removed_of_" + std::to_string(3 * scenario.objects.size()), removed);
+  EXPECT_GT(removed, 0);
+  EXPECT_GT(controller.result().pushes_attempted, 0u);
+}
+
 TEST(PrimitiveController, SameSeedSameActions) {
   Env first({{scenario::load_scenario("kegelring")}, std::nullopt}, {});
   Env second({{scenario::load_scenario("kegelring")}, std::nullopt}, {});

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "terraclean/planning/naive_push.hpp"
+
 namespace terraclean::behavior {
 
 namespace {
@@ -81,8 +83,9 @@ std::optional<control::WheelSpeeds> Executive::tick(const WorldView& view) {
       }
       scenario::Robot robot = scenario_.robot;
       robot.pose = view.robot;
-      const planning::Decision decision =
-          planner_.next_push(planning::World{scenario_.territory, view.objects}, robot);
+      const planning::World world{scenario_.territory, view.objects};
+      const planning::Decision decision = config_.strategy == Strategy::naive ? planning::naive_push(world, robot)
+                                                                               : planner_.next_push(world, robot);
       if (!decision.push) {
         if (!valid_start(scenario_, view) && recoveries_ < 3) {
           // Planning needs the robot's circle clear; back away and try again.

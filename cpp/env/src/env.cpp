@@ -140,6 +140,14 @@ void Env::jitter_start(scenario::Rng& rng) {
   }
 }
 
+std::vector<std::uint8_t> Env::present() const {
+  std::vector<std::uint8_t> flags(config_.object_slots, 0);
+  for (std::size_t k = 0; k < flags.size() && k < outside_.size(); ++k) {
+    flags[k] = outside_[k] ? 0 : 1;
+  }
+  return flags;
+}
+
 std::size_t Env::count_outside() const { return static_cast<std::size_t>(std::count(outside_.begin(), outside_.end(), true)); }
 
 StepResult Env::step(double left, double right) {

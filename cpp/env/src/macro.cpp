@@ -172,7 +172,9 @@ std::vector<std::uint8_t> Env::action_mask() {
   return mask;
 }
 
-std::optional<std::size_t> Env::primitive_action() {
+std::optional<std::size_t> Env::primitive_action() { return primitive_action(config_.executive.planner); }
+
+std::optional<std::size_t> Env::primitive_action(const planning::PlannerConfig& search) {
   if (config_.action_mode != ActionMode::macro) {
     throw std::logic_error("primitive_action() needs action_mode macro; this environment is in velocity mode");
   }
@@ -182,7 +184,8 @@ std::optional<std::size_t> Env::primitive_action() {
   scenario::Robot robot = scenario_->robot;
   robot.pose = simulator_->robot().pose;
   const std::vector<scenario::Object> objects = objects_now(*scenario_, *simulator_);
-  const planning::Decision decision = macro_->primitive().next_push(planning::World{scenario_->territory, objects}, robot);
+  const planning::Decision decision =
+      macro_->primitive(search).next_push(planning::World{scenario_->territory, objects}, robot);
   if (!decision.push || decision.object_index >= config_.object_slots) {
     return std::nullopt;
   }

@@ -38,7 +38,16 @@ class Env::Macro {
   }
 
   planning::Planner& planner() { return planner_; }
-  planning::Planner& primitive() { return primitive_; }
+  /// Algorithm 3 (or `search`'s algorithm and order) in steps of one bin.
+  planning::Planner& primitive(const planning::PlannerConfig& search) {
+    const planning::PlannerConfig wanted = with_step(search, step_);
+    const planning::PlannerConfig& held = primitive_.config();
+    if (wanted.algorithm != held.algorithm || wanted.order != held.order ||
+        wanted.check_preconditions != held.check_preconditions || wanted.grid_resolution != held.grid_resolution) {
+      primitive_ = planning::Planner(wanted);
+    }
+    return primitive_;
+  }
 
  private:
   static planning::PlannerConfig with_step(planning::PlannerConfig config, double step) {

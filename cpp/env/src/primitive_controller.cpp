@@ -8,6 +8,8 @@ namespace terraclean::env {
 PrimitiveController::PrimitiveController(const behavior::ExecutiveConfig& config) : config_(config) {}
 
 PrimitiveController::~PrimitiveController() = default;
+PrimitiveController::PrimitiveController(PrimitiveController&&) noexcept = default;
+PrimitiveController& PrimitiveController::operator=(PrimitiveController&&) noexcept = default;
 
 void PrimitiveController::reset(const Env& env) {
   executive_ = std::make_unique<behavior::Executive>(env.scenario(), config_);

@@ -21,7 +21,14 @@
 
 namespace terraclean::behavior {
 
+/// How the executive chooses each push.
+enum class Strategy {
+  primitive,  ///< The paper's model: the planner (Conditions 1-3, A*).
+  naive,      ///< The NaiveNearest baseline: planning::naive_push, no checks.
+};
+
 struct ExecutiveConfig {
+  Strategy strategy = Strategy::primitive;
   planning::PlannerConfig planner;
   control::ControllerConfig control;
   std::size_t max_failures_per_object = 3;  ///< Failed pushes of one object before the run fails.

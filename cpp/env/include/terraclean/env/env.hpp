@@ -140,6 +140,13 @@ class Env {
   /// now, with the rotating search in steps of one bin (0, +1, -1, +2, ...);
   /// nullopt when no object can be pushed.
   std::optional<std::size_t> primitive_action();
+  /// The same with another algorithm, object order or precondition check
+  /// (`search`'s angle step is replaced by one bin): the model's variants.
+  /// Throws planning::PreconditionError as Planner::next_push does.
+  std::optional<std::size_t> primitive_action(const planning::PlannerConfig& search);
+
+  /// One flag per object slot: 1 while its object is on the territory.
+  std::vector<std::uint8_t> present() const;
 
   /// The current state as an image_height x image_width RGB image (3 bytes
   /// per pixel, rows top to bottom), drawn by the same renderer as the

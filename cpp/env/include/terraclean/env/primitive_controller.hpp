@@ -16,6 +16,8 @@ class PrimitiveController {
  public:
   explicit PrimitiveController(const behavior::ExecutiveConfig& config = {});
   ~PrimitiveController();
+  PrimitiveController(PrimitiveController&&) noexcept;
+  PrimitiveController& operator=(PrimitiveController&&) noexcept;
 
   /// Starts following the model on `env`'s current episode; call after
   /// each env.reset(). `env` must outlive the controller's use of it.
