@@ -2,14 +2,20 @@
 
 Every policy has ``act(observation, info) -> action`` and ``reset(seed)``,
 and says in ``action_mode`` which action mode (``"velocity"`` or
-``"macro"``) it uses.
+``"macro"``) it uses. ``terraclean.policies.make(name, env)`` makes one by
+name (``names()`` lists them).
 
 - ``PrimitivePolicy``: the paper's primitive behaviour model (Algorithm 3),
-  in both modes.
+  in both modes, and its variants (Algorithm 2 alone, cost order).
+- ``NaiveNearest``: the nearest object straight at the line, no checks.
 """
 
 from __future__ import annotations
 
-from terraclean.policies.primitive import PrimitivePolicy, demo_heuristic
+from terraclean.policies import learned, scripted  # noqa: F401  (they register their policies)
+from terraclean.policies.primitive import NaiveNearest, PrimitivePolicy, demo_heuristic
+from terraclean.policies.registry import make, names, register, spec
+from terraclean.policies.scripted import RandomMacro, Star, Sweep
 
-__all__ = ["PrimitivePolicy", "demo_heuristic"]
+__all__ = ["NaiveNearest", "PrimitivePolicy", "demo_heuristic", "make", "names", "register", "spec"]
+__all__ += ["RandomMacro", "Star", "Sweep"]
