@@ -1,12 +1,20 @@
-"""``python -m terraclean`` runs the native ``terraclean`` program installed beside it."""
+"""``python -m terraclean``: the Python commands (``compare``, ``train``), and
+every other command of the native ``terraclean`` program installed beside it."""
 
 from __future__ import annotations
 
+import importlib
 import os
 import shutil
 import subprocess
 import sys
 import sysconfig
+
+# Commands written in Python, each a module with main(argv) -> exit status.
+PYTHON_COMMANDS = {
+    "compare": "terraclean.commands.compare",
+    "train": "terraclean.commands.train",
+}
 
 
 def _native_program() -> str:
@@ -20,8 +28,11 @@ def _native_program() -> str:
     return found
 
 
-def main() -> int:
-    return subprocess.call([_native_program(), *sys.argv[1:]])
+def main(argv: list[str] | None = None) -> int:
+    argv = sys.argv[1:] if argv is None else argv
+    if argv and argv[0] in PYTHON_COMMANDS:
+        return importlib.import_module(PYTHON_COMMANDS[argv[0]]).main(argv[1:])
+    return subprocess.call([_native_program(), *argv])
 
 
 if __name__ == "__main__":

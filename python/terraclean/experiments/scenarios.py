@@ -1,0 +1,154 @@
+"""What ``evaluate(scenarios=...)`` accepts, made into ScenarioSpecs.
+
+- a sweep name (``"gap"``; see ``terraclean.experiments.sweeps()``),
+- a built-in example name (``"kegelring"``) or a scenario file's path,
+- a dict of ``terraclean.generate``'s keyword arguments (without ``seed``),
+  or ``{"scenario": NAME_OR_PATH}``,
+- or a list of any of these.
+"""
+
+from __future__ import annotations
+
+import inspect
+import json
+import math
+import os
+from dataclasses import dataclass
+from typing import Any, Iterable, Union
+
+import terraclean
+from terraclean.experiments import sweeps as _sweeps
+
+__all__ = ["ScenarioSpec", "resolve", "GENERATOR_ARGUMENTS"]
+
+ScenariosLike = Union[str, "os.PathLike[str]", dict, Iterable[Union[str, "os.PathLike[str]", dict]]]
+
+# terraclean.generate's keyword arguments and defaults; the episode gives the seed.
+_SIGNATURE = inspect.signature(terraclean.generate).parameters
+GENERATOR_ARGUMENTS: dict[str, Any] = {name: p.default for name, p in _SIGNATURE.items() if name != "seed"}
+
+
+@dataclass(frozen=True)
+class ScenarioSpec:
+    """One scenario of a study: a fixed file or example, or generator arguments."""
+
+    label: str                          # the table's "scenario" column
+    key: str                            # canonical text; episode seeds derive from it
+    scenario: str | None = None         # fixed: what Scenario.load takes
+    generator: tuple[tuple[str, Any], ...] | None = None  # generated: generate's arguments
+
+    def env_kwargs(self) -> dict[str, Any]:
+        """The scenario arguments of the env's constructor."""
+        if self.generator is not None:
+            return {"scenario": None, "generator": dict(self.generator)}
+        return {"scenario": self.scenario}
+
+    def columns(self) -> dict[str, Any]:
+        """The scenario's parameter columns (NaN/None where not generated)."""
+        if self.generator is None:
+            return {
+                "objects": None,
+                "territory": None,
+                "min_gap": math.nan,
+                "radius_min": math.nan,
+                "radius_max": math.nan,
+                "boundary_gap": math.nan,
+                "robot_gap": math.nan,
+                "maneuver_radius": math.nan,
+                "gap_fraction": math.nan,
+            }
+        arguments = {**GENERATOR_ARGUMENTS, **dict(self.generator)}
+        radius = arguments["radius"]
+        low, high = (radius, radius) if not isinstance(radius, (tuple, list)) else radius
+        return {
+            "objects": int(arguments["objects"]),
+            "territory": str(arguments["territory"]),
+            "min_gap": float(arguments["min_gap"]),
+            "radius_min": float(low),
+            "radius_max": float(high),
+            "boundary_gap": float(arguments["boundary_gap"]),
+            "robot_gap": float(arguments["robot_gap"]),
+            "maneuver_radius": float(arguments["maneuver_radius"]),
+            "gap_fraction": round(float(arguments["min_gap"]) / (2.0 * float(arguments["maneuver_radius"])), 6),
+        }
+
+
+def _fixed(name: Any, label: str | None = None) -> ScenarioSpec:
+    text = os.fspath(name)
+    if text in terraclean.examples():
+        target = text
+    elif os.path.exists(text):
+        # Workers may run elsewhere (Ray): give them the absolute path.
+        target = os.path.abspath(text)
+    else:
+        raise ValueError(
+            f"unknown scenario {text!r}: not a sweep ({', '.join(_sweeps.SWEEPS)}), "
+            f"not a built-in example ({', '.join(terraclean.examples())}) and not an existing file"
+        )
+    terraclean.Scenario.load(target)  # a broken file fails here, before any work starts
+    label = text if label is None else label
+    return ScenarioSpec(label=label, key=json.dumps({"scenario": label}), scenario=target)
+
+
+def _generated(arguments: dict[str, Any]) -> ScenarioSpec:
+    unknown = sorted(set(arguments) - set(GENERATOR_ARGUMENTS))
+    if unknown:
+        raise ValueError(
+            f"unknown generator argument(s) {', '.join(map(repr, unknown))} in {arguments!r}; "
+            f"terraclean.generate takes {', '.join(GENERATOR_ARGUMENTS)} (the episode gives seed)"
+        )
+    if "seed" in arguments:
+        raise ValueError(f"a scenario's generator arguments must not hold 'seed' (each episode draws one): {arguments!r}")
+    ordered = tuple(
+        (name, list(arguments[name]) if isinstance(arguments[name], tuple) else arguments[name])
+        for name in GENERATOR_ARGUMENTS
+        if name in arguments
+    )
+    try:
+        terraclean.generate(seed=0, **dict(ordered))
+    except terraclean.GeneratorError as error:
+        # A packing that fails for one seed may work for another; a bad value never does.
+        if "cannot place" not in str(error):
+            raise ValueError(f"bad generator arguments {arguments!r}: {error}") from None
+    except TypeError as error:
+        raise ValueError(f"bad generator arguments {arguments!r}: {error}") from None
+    label = " ".join(f"{name}={_text(value)}" for name, value in ordered) or "generated"
+    key = json.dumps(dict(ordered), sort_keys=True)
+    return ScenarioSpec(label=label, key=key, generator=ordered)
+
+
+def _text(value: Any) -> str:
+    if isinstance(value, (list, tuple)):
+        return ":".join(_text(v) for v in value)
+    return f"{value:g}" if isinstance(value, float) else str(value)
+
+
+def _one(item: Any) -> list[ScenarioSpec]:
+    if isinstance(item, dict):
+        if "scenario" in item:
+            extra = set(item) - {"scenario"}
+            if extra:
+                raise ValueError(f"a fixed scenario takes no other keys, got {sorted(extra)} in {item!r}")
+            return [_fixed(item["scenario"])]
+        return [_generated(item)]
+    if isinstance(item, (str, os.PathLike)):
+        text = os.fspath(item)
+        if text in _sweeps.SWEEPS:
+            return [spec for entry in _sweeps.sweep(text) for spec in _one(entry)]
+        return [_fixed(text)]
+    raise TypeError(
+        f"a scenario must be a sweep name, an example name, a path or a dict of generator arguments, got {item!r}"
+    )
+
+
+def resolve(scenarios: ScenariosLike) -> list[ScenarioSpec]:
+    """The ScenarioSpecs of ``scenarios``, in order; duplicates are an error."""
+    items = [scenarios] if isinstance(scenarios, (str, os.PathLike, dict)) else list(scenarios)
+    specs = [spec for item in items for spec in _one(item)]
+    if not specs:
+        raise ValueError("scenarios names no scenario")
+    labels = [spec.label for spec in specs]
+    duplicates = sorted({label for label in labels if labels.count(label) > 1})
+    if duplicates:
+        raise ValueError(f"scenario(s) given twice: {', '.join(duplicates)}")
+    return specs
