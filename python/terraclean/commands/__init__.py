@@ -1,0 +1,1 @@
+"""The commands of ``python -m terraclean`` that are written in Python."""
