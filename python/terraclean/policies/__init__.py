@@ -16,6 +16,8 @@ from terraclean.policies import learned, scripted  # noqa: F401  (they register 
 from terraclean.policies.primitive import NaiveNearest, PrimitivePolicy, demo_heuristic
 from terraclean.policies.registry import make, names, register, spec
 from terraclean.policies.scripted import RandomMacro, Star, Sweep
+from terraclean.policies.learned import LearnedPolicy, load, shipped_model_path
 
 __all__ = ["NaiveNearest", "PrimitivePolicy", "demo_heuristic", "make", "names", "register", "spec"]
 __all__ += ["RandomMacro", "Star", "Sweep"]
+__all__ += ["LearnedPolicy", "load", "shipped_model_path"]

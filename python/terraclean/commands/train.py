@@ -1,0 +1,478 @@
+"""``python -m terraclean train``: trains a policy with Stable-Baselines3 and saves it.
+
+    python -m terraclean train --algo maskable-ppo --env macro --timesteps 450000 --out model.zip
+
+``--algo maskable-ppo`` (sb3-contrib's MaskablePPO, macro env only: it takes
+``action_masks()``) or ``ppo`` (SB3's PPO, either env). The envs are
+terraclean's native vector env (``TerritoryCleaningVectorEnv.to_sb3()``),
+stepped by ``--threads`` C++ threads. The episodes come from ``--scenario``
+(an example name or a path), ``--generator`` (a JSON dict of
+``terraclean.generate``'s arguments) or, by default, the ``gap-mix``
+distribution (``gap_mix_draws``): 3 to 8 objects on the 0.5 m circle,
+their smallest gap from 0.25 to 2 times 2 R_MR. On the macro env the
+network is by default the slot network (``terraclean.policies.learned``),
+else SB3's MlpPolicy. See docs/learning.md.
+
+PPO on the velocity env normalises observations and rewards (VecNormalize)
+and saves the statistics with the model; MaskablePPO on the macro env does
+not, because its observation is already scaled to about [-1, 1] by the env
+and its rewards are a few units per episode. Without VecNormalize the saved
+policy also acts on the env's own observations, with nothing to keep in step.
+
+The output is the algorithm's own .zip (``model.save``) with a
+``terraclean.json`` entry added: the algorithm, the env settings, the
+training distribution and settings, and the VecNormalize statistics where
+used; ``terraclean.policies.load`` reads it back. The file is written to a
+temporary file in the same directory and renamed, so an interrupted run
+never leaves a half-written model. The same arguments (and seed) give the
+same weights, bit for bit: one torch thread, deterministic algorithms, and
+the env's own seeding.
+"""
+
+from __future__ import annotations
+
+import argparse
+import importlib.util
+import io
+import json
+import os
+import secrets
+import sys
+import time
+import zipfile
+from pathlib import Path
+from typing import Any, Sequence
+
+__all__ = [
+    "DEFAULT_DISTRIBUTION",
+    "HELD_OUT_FIRST_SEED",
+    "METADATA_ENTRY",
+    "distribution_kwargs",
+    "gap_mix_draws",
+    "gap_mix_scenarios",
+    "main",
+]
+
+PROG = "python -m terraclean train"
+ALGOS = ("maskable-ppo", "ppo")
+ENVS = ("macro", "velocity")
+POLICIES = ("slots", "mlp")
+# The entry of the model .zip that holds terraclean's record of the model.
+METADATA_ENTRY = "terraclean.json"
+METADATA_FORMAT = "terraclean-learned-policy"
+
+# The default training distribution ("gap-mix"): pool scenarios drawn by generator seeds 0, 1, ...
+MANEUVER_RADIUS = 0.11
+DEFAULT_DISTRIBUTION: dict[str, Any] = {
+    "kind": "gap-mix",
+    "objects": [3, 8],             # inclusive range of object counts
+    "gap_fraction": [0.25, 2.0],   # smallest edge-to-edge gap / (2 R_MR)
+    "maneuver_radius": MANEUVER_RADIUS,
+    "territory": "circle:0.5",
+    "pool": 4096,                  # scenarios in the training pool
+    "first_seed": 0,               # generator seeds first_seed, first_seed + 1, ...
+}
+# Generator seeds from here on are never in a training pool of the default size: held-out scenarios.
+HELD_OUT_FIRST_SEED = 1_000_000
+
+# Hyperparameters (SB3's PPO defaults but for these; the rollout is n_steps per env).
+HYPERPARAMETERS = {
+    "maskable-ppo": {"learning_rate": 3e-4, "n_steps": 256, "batch_size": 256, "n_epochs": 10,
+                     "gamma": 0.99, "gae_lambda": 0.95, "ent_coef": 0.01, "clip_range": 0.2},
+    "ppo": {"learning_rate": 3e-4, "n_steps": 256, "batch_size": 256, "n_epochs": 10,
+            "gamma": 0.99, "gae_lambda": 0.95, "ent_coef": 0.0, "clip_range": 0.2},
+}
+_GOLDEN = 0.6180339887498949
+
+
+def gap_mix_draws(
+    count: int,
+    *,
+    first_seed: int = 0,
+    objects: Sequence[int] = (3, 8),
+    gap_fraction: Sequence[float] = (0.25, 2.0),
+    maneuver_radius: float = MANEUVER_RADIUS,
+    territory: str = "circle:0.5",
+) -> list[dict[str, Any]]:
+    """``count`` draws of the gap-mix distribution, from generator seeds ``first_seed`` on.
+
+    Generator seed s asks ``terraclean.generate`` for ``objects[0] + s mod
+    (objects[1] - objects[0] + 1)`` objects whose smallest gap is
+    ``f * 2 * maneuver_radius``, f running through ``gap_fraction`` by the
+    golden-ratio sequence (s * 0.618... mod 1, evenly spread and the same on
+    every machine). Seeds whose objects cannot be packed (many objects with a
+    wide gap) are skipped, so wide gaps come with fewer objects. Each draw is
+    a dict: ``seed``, ``objects``, ``gap_fraction``, ``scenario``.
+    """
+    import terraclean
+
+    low, high = int(objects[0]), int(objects[1])
+    f_low, f_high = float(gap_fraction[0]), float(gap_fraction[1])
+    if count < 1 or low < 1 or high < low or f_low < 0 or f_high < f_low:
+        raise ValueError(f"bad gap-mix distribution: count {count}, objects {objects}, gap_fraction {gap_fraction}")
+    draws = []
+    seed = int(first_seed)
+    while len(draws) < count:
+        n = low + seed % (high - low + 1)
+        f = f_low + (f_high - f_low) * ((seed * _GOLDEN) % 1.0)
+        try:
+            scenario = terraclean.generate(
+                seed=seed, objects=n, territory=territory, min_gap=round(f * 2 * maneuver_radius, 4),
+                maneuver_radius=maneuver_radius, max_attempts=500)
+        except terraclean.GeneratorError:
+            scenario = None
+        if scenario is not None:
+            draws.append({"seed": seed, "objects": n, "gap_fraction": f, "scenario": scenario})
+        seed += 1
+    return draws
+
+
+def gap_mix_scenarios(count: int, **distribution: Any) -> list:
+    """The scenarios of ``gap_mix_draws(count, **distribution)``."""
+    return [draw["scenario"] for draw in gap_mix_draws(count, **distribution)]
+
+
+def distribution_kwargs(distribution: dict[str, Any], *, held_out: bool = False, count: int | None = None) -> dict:
+    """The env keyword arguments (``scenario=`` or ``generator=``) for a recorded training distribution.
+
+    ``held_out=True`` gives gap-mix scenarios from ``HELD_OUT_FIRST_SEED`` on
+    (``count`` of them, default the pool size), never in the training pool.
+    """
+    kind = distribution.get("kind")
+    if kind == "gap-mix":
+        first = HELD_OUT_FIRST_SEED if held_out else distribution["first_seed"]
+        return {"scenario": gap_mix_scenarios(
+            count or distribution["pool"], first_seed=first, objects=distribution["objects"],
+            gap_fraction=distribution["gap_fraction"], maneuver_radius=distribution["maneuver_radius"],
+            territory=distribution["territory"])}
+    if kind == "scenario":
+        return {"scenario": distribution["scenario"]}
+    if kind == "generator":
+        return {"generator": dict(distribution["generator"])}
+    raise ValueError(f"unknown training distribution {distribution!r}")
+
+
+# -- the command ------------------------------------------------------------------
+
+
+def _positive_int(text: str) -> int:
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"must be a whole number, got {text!r}") from None
+    if value < 1:
+        raise argparse.ArgumentTypeError(f"must be >= 1, got {value}")
+    return value
+
+
+def _seed(text: str) -> int:
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"must be a whole number, got {text!r}") from None
+    if not 0 <= value < 2**32:
+        raise argparse.ArgumentTypeError(f"must be in [0, 2**32), got {value}")
+    return value
+
+
+def _net_arch(text: str) -> list[int]:
+    try:
+        sizes = [int(part) for part in text.split(",")]
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"must be layer sizes like 64,64, got {text!r}") from None
+    if not sizes or any(size < 1 for size in sizes):
+        raise argparse.ArgumentTypeError(f"layer sizes must be >= 1, got {text!r}")
+    return sizes
+
+
+def _generator(text: str) -> dict:
+    try:
+        value = json.loads(text)
+    except json.JSONDecodeError as error:
+        raise argparse.ArgumentTypeError(f"must be a JSON object of terraclean.generate's arguments ({error})") from None
+    if not isinstance(value, dict):
+        raise argparse.ArgumentTypeError(f"must be a JSON object of terraclean.generate's arguments, got {text!r}")
+    if "seed" in value:
+        raise argparse.ArgumentTypeError("must not give 'seed': each episode's reset seed picks the scenario")
+    return value
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(
+        prog=PROG,
+        description="Train a policy for terraclean's env with Stable-Baselines3 and save it as a .zip "
+                    "that terraclean.policies.load reads.",
+        epilog="Without --scenario or --generator, the episodes are the gap-mix distribution: 3 to 8 objects "
+               "on the 0.5 m circle, their smallest gap 0.25 to 2 times 2 R_MR (docs/learning.md).",
+    )
+    parser.add_argument("--algo", choices=ALGOS, default=None,
+                        help="maskable-ppo (sb3-contrib MaskablePPO, macro env only) or ppo "
+                             "(default: maskable-ppo on the macro env, ppo on the velocity env)")
+    parser.add_argument("--env", choices=ENVS, default="macro",
+                        help="the action mode: macro (TerritoryCleaningMacro-v0) or velocity (default: %(default)s)")
+    parser.add_argument("--timesteps", type=_positive_int, required=True,
+                        help="env steps to train for (rounded up to whole rollouts)")
+    parser.add_argument("--out", required=True, help="the model file to write (.zip)")
+    parser.add_argument("--seed", type=_seed, default=0, help="random seed: the same arguments and seed give the same "
+                        "weights (default: %(default)s)")
+    parser.add_argument("--num-envs", type=_positive_int, default=8, help="parallel envs (default: %(default)s)")
+    parser.add_argument("--threads", type=_positive_int, default=None,
+                        help="C++ threads stepping the envs (default: min(num-envs, CPUs)); no effect on the result")
+    parser.add_argument("--n-steps", type=_positive_int, default=None,
+                        help="rollout length per env (default: 256)")
+    parser.add_argument("--policy", choices=POLICIES, default=None,
+                        help="the network: slots (one MLP shared by the object slots, macro env only) or mlp "
+                             "(SB3's MlpPolicy) (default: slots on the macro env, mlp on the velocity env)")
+    parser.add_argument("--net-arch", type=_net_arch, default=[64, 64],
+                        help="hidden layer sizes: of the per-slot embedding (slots) or of the policy and value "
+                             "MLPs (mlp) (default: 64,64)")
+    parser.add_argument("--tensorboard", metavar="DIR", default=None,
+                        help="write TensorBoard logs under DIR (needs the tensorboard package)")
+    parser.add_argument("--no-progress", action="store_true", help="no progress bar")
+    episodes = parser.add_mutually_exclusive_group()
+    episodes.add_argument("--scenario", metavar="NAME|PATH", default=None,
+                          help="train on one scenario: a built-in example name or a scenario file")
+    episodes.add_argument("--generator", metavar="JSON", type=_generator, default=None,
+                          help='train on generated episodes: terraclean.generate\'s arguments, e.g. '
+                               '\'{"objects": 8, "min_gap": 0.11}\'')
+    return parser
+
+
+def _check(parser: argparse.ArgumentParser, args: argparse.Namespace) -> None:
+    """Errors that argparse's types cannot see, before anything heavy is imported."""
+    if args.algo is None:
+        args.algo = "maskable-ppo" if args.env == "macro" else "ppo"
+    if args.algo == "maskable-ppo" and args.env != "macro":
+        parser.error("--algo maskable-ppo needs --env macro (action masks exist for macro actions only)")
+    if args.policy is None:
+        args.policy = "slots" if args.env == "macro" else "mlp"
+    if args.policy == "slots" and args.env != "macro":
+        parser.error("--policy slots needs --env macro (it gives each object slot its direction logits)")
+    out = Path(args.out)
+    if out.is_dir():
+        parser.error(f"--out {args.out!r} is a directory; give a file name such as model.zip")
+    if not out.resolve().parent.is_dir():
+        parser.error(f"--out {args.out!r}: the directory {str(out.parent)!r} does not exist")
+    if args.scenario is not None:
+        import terraclean
+
+        try:
+            terraclean.Scenario.load(args.scenario)
+        except Exception as error:  # noqa: BLE001  (any load error is the user's argument)
+            parser.error(f"--scenario {args.scenario!r}: {error}")
+    if args.generator is not None:
+        import terraclean
+
+        try:
+            terraclean.generate(seed=0, **args.generator)
+        except (TypeError, ValueError) as error:
+            parser.error(f"--generator: {error}")
+    if args.tensorboard is not None and importlib.util.find_spec("tensorboard") is None:
+        parser.error("--tensorboard needs the tensorboard package: pip install tensorboard")
+    needed = ("torch", "stable_baselines3") + (("sb3_contrib",) if args.algo == "maskable-ppo" else ())
+    missing = [name for name in needed if importlib.util.find_spec(name) is None]
+    if missing:
+        parser.error(f"training needs {', '.join(missing)}: pip install torch stable-baselines3 sb3-contrib")
+
+
+def _distribution(args: argparse.Namespace) -> dict[str, Any]:
+    if args.scenario is not None:
+        return {"kind": "scenario", "scenario": args.scenario}
+    if args.generator is not None:
+        return {"kind": "generator", "generator": args.generator}
+    return dict(DEFAULT_DISTRIBUTION)
+
+
+def _env_kwargs(action_mode: str) -> dict[str, Any]:
+    """The env settings a model depends on, spelled out (TerritoryCleaningEnv's defaults), so that
+    ``gymnasium.make(id, **env_kwargs)`` makes the matching env even if the defaults change."""
+    import inspect
+
+    from terraclean.envs import TerritoryCleaningEnv
+
+    parameters = inspect.signature(TerritoryCleaningEnv.__init__).parameters
+    kwargs = {"action_mode": action_mode, "observation": "vector"}
+    for name in ("object_slots", "direction_bins", "control_period"):
+        kwargs[name] = parameters[name].default
+    return kwargs
+
+
+def _progress_callback(total: int):
+    """A tqdm progress bar as an SB3 callback (SB3's own needs rich as well as tqdm)."""
+    from stable_baselines3.common.callbacks import BaseCallback
+
+    try:
+        from tqdm import tqdm
+    except ImportError:
+        tqdm = None
+
+    class Progress(BaseCallback):
+        """A bar to ``total`` steps (PPO rounds up to whole rollouts; the bar stops at ``total``)."""
+
+        def _on_training_start(self) -> None:
+            self.last = 0.0
+            self.bar = None
+            if tqdm is not None:
+                self.bar = tqdm(total=total, unit="step", unit_scale=True, file=sys.stderr, dynamic_ncols=True,
+                                mininterval=1.0)
+
+        def _on_step(self) -> bool:
+            if self.bar is not None:
+                self.bar.update(min(self.training_env.num_envs, max(0, total - self.bar.n)))
+            elif time.perf_counter() - self.last > 10:  # no tqdm: a line every 10 s
+                self.last = time.perf_counter()
+                print(f"{self.num_timesteps}/{total} steps", file=sys.stderr, flush=True)
+            return True
+
+        def _on_training_end(self) -> None:
+            if self.bar is not None:
+                self.bar.close()
+
+    return Progress()
+
+
+def _vec_normalize_record(vec_normalize) -> dict[str, Any]:
+    return {
+        "obs_mean": vec_normalize.obs_rms.mean.tolist(),
+        "obs_var": vec_normalize.obs_rms.var.tolist(),
+        "obs_count": float(vec_normalize.obs_rms.count),
+        "ret_var": float(vec_normalize.ret_rms.var),
+        "ret_count": float(vec_normalize.ret_rms.count),
+        "clip_obs": float(vec_normalize.clip_obs),
+        "clip_reward": float(vec_normalize.clip_reward),
+        "epsilon": float(vec_normalize.epsilon),
+        "gamma": float(vec_normalize.gamma),
+        "norm_obs": bool(vec_normalize.norm_obs),
+        "norm_reward": bool(vec_normalize.norm_reward),
+    }
+
+
+def _write_atomically(out: Path, payload: bytes) -> None:
+    """Writes ``payload`` to ``out`` by a temporary file in its directory and a rename."""
+    temporary = out.resolve().parent / f".{out.name}.{os.getpid()}.{secrets.token_hex(4)}.tmp"
+    try:
+        with open(temporary, "xb") as file:  # the usual permissions (umask), unlike mkstemp's 0600
+            file.write(payload)
+            file.flush()
+            os.fsync(file.fileno())
+        os.replace(temporary, out)
+    except BaseException:
+        try:
+            os.unlink(temporary)
+        except FileNotFoundError:
+            pass
+        raise
+
+
+def train(args: argparse.Namespace) -> dict[str, Any]:
+    """Trains as ``args`` say and writes the model; returns its terraclean.json record."""
+    import torch
+    from stable_baselines3 import PPO
+    from stable_baselines3.common.utils import set_random_seed
+    from stable_baselines3.common.vec_env import VecNormalize
+
+    import terraclean
+    from terraclean.vector import TerritoryCleaningVectorEnv
+
+    distribution = _distribution(args)
+    env_kwargs = _env_kwargs(args.env)
+    hyperparameters = dict(HYPERPARAMETERS[args.algo])
+    if args.n_steps is not None:
+        hyperparameters["n_steps"] = args.n_steps
+    rollout = hyperparameters["n_steps"] * args.num_envs
+    if rollout % hyperparameters["batch_size"] != 0:
+        hyperparameters["batch_size"] = rollout if rollout < hyperparameters["batch_size"] else \
+            max(d for d in range(1, hyperparameters["batch_size"] + 1) if rollout % d == 0)
+    threads = args.threads or min(args.num_envs, os.cpu_count() or 1)
+
+    # Reproducibility: one torch thread and deterministic kernels; restored afterwards.
+    torch_threads = torch.get_num_threads()
+    deterministic = torch.are_deterministic_algorithms_enabled()
+    torch.set_num_threads(1)
+    torch.use_deterministic_algorithms(True)
+    began = time.perf_counter()
+    venv = None
+    try:
+        set_random_seed(args.seed)
+        vector_env = TerritoryCleaningVectorEnv(
+            args.num_envs, num_threads=threads, **distribution_kwargs(distribution), **env_kwargs)
+        venv = vector_env.to_sb3()
+        vec_normalize = None
+        if args.algo == "ppo" and args.env == "velocity":
+            venv = vec_normalize = VecNormalize(venv, norm_obs=True, norm_reward=True, gamma=hyperparameters["gamma"])
+        if args.algo == "maskable-ppo":
+            from sb3_contrib import MaskablePPO as Algorithm
+        else:
+            Algorithm = PPO
+        if args.policy == "slots":
+            from terraclean.policies import learned
+
+            network = learned.MaskableSlotPolicy if args.algo == "maskable-ppo" else learned.SlotPolicy
+        else:
+            network = "MlpPolicy"
+        model = Algorithm(
+            network, venv, seed=args.seed, device="cpu", verbose=0,
+            tensorboard_log=args.tensorboard,
+            policy_kwargs={"net_arch": list(args.net_arch)},
+            **hyperparameters,
+        )
+        callbacks = [] if args.no_progress else [_progress_callback(args.timesteps)]
+        model.learn(total_timesteps=args.timesteps, callback=callbacks,
+                    tb_log_name=f"{args.algo}-{args.env}", progress_bar=False)
+        wall_seconds = time.perf_counter() - began
+        record = {
+            "format": METADATA_FORMAT,
+            "version": 1,
+            "algo": args.algo,
+            "action_mode": args.env,
+            "env_kwargs": env_kwargs,
+            "observation_shape": list(vector_env.single_observation_space.shape),
+            "action_space": (int(vector_env.single_action_space.n) if args.env == "macro"
+                             else list(vector_env.single_action_space.shape)),
+            "vec_normalize": _vec_normalize_record(vec_normalize) if vec_normalize is not None else None,
+            "training": {
+                "distribution": distribution,
+                "timesteps": int(args.timesteps),
+                "timesteps_done": int(model.num_timesteps),
+                "seed": int(args.seed),
+                "num_envs": int(args.num_envs),
+                "policy": args.policy,
+                "net_arch": list(args.net_arch),
+                "hyperparameters": hyperparameters,
+                "wall_seconds": round(wall_seconds, 1),
+                "terraclean_version": terraclean.__version__,
+            },
+        }
+        buffer = io.BytesIO()
+        model.save(buffer)
+        with zipfile.ZipFile(buffer, "a", compression=zipfile.ZIP_DEFLATED) as archive:
+            archive.writestr(METADATA_ENTRY, json.dumps(record, indent=2, sort_keys=True) + "\n")
+        _write_atomically(Path(args.out), buffer.getvalue())
+        return record
+    finally:
+        if venv is not None:
+            venv.close()
+        torch.set_num_threads(torch_threads)
+        torch.use_deterministic_algorithms(deterministic)
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    parser = build_parser()
+    try:
+        args = parser.parse_args(list(sys.argv[1:] if argv is None else argv))
+        _check(parser, args)
+    except SystemExit as exit_:  # argparse's usage errors (status 2) and --help (0)
+        return int(exit_.code or 0)
+    try:
+        record = train(args)
+    except KeyboardInterrupt:
+        print(f"{PROG}: interrupted; {args.out} was not written", file=sys.stderr)
+        return 130
+    seconds = record["training"]["wall_seconds"]
+    print(f"trained {args.algo} on the {args.env} env for {record['training']['timesteps_done']} steps "
+          f"in {seconds:.0f} s; wrote {args.out}")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
