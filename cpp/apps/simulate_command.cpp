@@ -40,7 +40,7 @@ class VideoRecorder {
   VideoRecorder(const std::string& path, const scenario::Scenario& scenario) : scenario_(scenario) {
     options_.width_px = 640;
     options_.labels = false;
-    const cv::Mat first = frame(scenario_.robot.pose, 0.0, nullptr);
+    const cv::Mat first = first_frame();
     writer_.open(path, cv::VideoWriter::fourcc('m', 'p', '4', 'v'), kFramesPerSecond, first.size());
     if (!writer_.isOpened()) {
       throw std::invalid_argument("cannot write video " + path + " (OpenCV has no MP4 encoder here?)");
@@ -54,28 +54,21 @@ class VideoRecorder {
       return;
     }
     next_frame_ += 1.0 / kFramesPerSecond;
-    writer_.write(frame(simulator.robot().pose, simulator.time(), &simulator));
+    writer_.write(render::render_simulator(simulator, trajectory_, options_));
   }
 
  private:
   static constexpr double kFramesPerSecond = 25.0;
 
-  cv::Mat frame(const scenario::Pose& robot, double time, const sim::Simulator* simulator) {
+  /// The scenario as its file gives it: the video's first frame.
+  cv::Mat first_frame() {
     std::vector<Vec2> positions;
     std::vector<double> angles;
-    if (simulator != nullptr) {
-      for (const auto& state : simulator->objects()) {
-        positions.push_back(state.position);
-        angles.push_back(state.angle);
-      }
+    for (const auto& object : scenario_.objects) {
+      positions.push_back(object.position);
+      angles.push_back(object.angle);
     }
-    if (positions.empty()) {
-      for (const auto& object : scenario_.objects) {
-        positions.push_back(object.position);
-        angles.push_back(object.angle);
-      }
-    }
-    return render::render_state(scenario_, positions, angles, robot, trajectory_, time, options_);
+    return render::render_state(scenario_, positions, angles, scenario_.robot.pose, trajectory_, 0.0, options_);
   }
 
   const scenario::Scenario& scenario_;

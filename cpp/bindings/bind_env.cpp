@@ -31,17 +31,9 @@ py::array_t<float> to_array(const std::vector<float>& values) {
 }
 
 cv::Mat render_bgr(const env::Env& e, render::TopDownOptions options) {
-  const auto& states = e.simulator().objects();
-  std::vector<geometry::Vec2> positions;
-  std::vector<double> angles;
-  for (const auto& state : states) {
-    positions.push_back(state.position);
-    angles.push_back(state.angle);
-  }
   options.title = false;
   options.scale_bar = false;
-  return render::render_state(e.scenario(), positions, angles, e.simulator().robot().pose, {}, e.simulator().time(),
-                              options);
+  return render::render_simulator(e.simulator(), {}, options);
 }
 
 py::array_t<std::uint8_t> rgb_of(const cv::Mat& bgr) {

@@ -16,7 +16,6 @@ namespace terraclean::env {
 
 namespace {
 
-
 using Clock = std::chrono::steady_clock;
 using geometry::Vec2;
 
@@ -193,20 +192,13 @@ std::optional<std::size_t> Env::primitive_action(const planning::PlannerConfig& 
 }
 
 std::vector<std::uint8_t> Env::image() const {
-  const sim::Simulator& simulator = this->simulator();
-  std::vector<Vec2> positions;
-  std::vector<double> angles;
-  for (const auto& state : simulator.objects()) {
-    positions.push_back(state.position);
-    angles.push_back(state.angle);
-  }
   render::TopDownOptions options;
   options.width_px = config_.image_width;
   options.labels = false;
   options.scale_bar = false;
   options.title = false;
   options.caption = false;
-  cv::Mat bgr = render::render_state(*scenario_, positions, angles, simulator.robot().pose, {}, simulator.time(), options);
+  cv::Mat bgr = render::render_simulator(simulator(), {}, options);
   // Fit the picture into the image, keeping its aspect, on the picture's
   // own margin colour.
   const double scale = std::min(static_cast<double>(config_.image_width) / bgr.cols,

@@ -58,4 +58,16 @@ cv::Mat render_state(const scenario::Scenario& scenario, const std::vector<Vec2>
   return draw_state(scenario, object_positions, object_angles, robot, trajectory, caption, options).image().clone();
 }
 
+cv::Mat render_simulator(const sim::Simulator& simulator, const std::vector<Vec2>& trajectory,
+                         const TopDownOptions& options) {
+  std::vector<Vec2> positions;
+  std::vector<double> angles;
+  for (const auto& state : simulator.objects()) {
+    positions.push_back(state.position);
+    angles.push_back(state.angle);
+  }
+  return render_state(simulator.scenario(), positions, angles, simulator.robot().pose, trajectory, simulator.time(),
+                      options);
+}
+
 }  // namespace terraclean::render

@@ -7,6 +7,7 @@
 #include "terraclean/behavior/run.hpp"
 #include "terraclean/render/top_down.hpp"
 #include "terraclean/scenario/scenario.hpp"
+#include "terraclean/sim/simulator.hpp"
 
 namespace terraclean::render {
 
@@ -20,5 +21,10 @@ cv::Mat render_run(const scenario::Scenario& scenario, const behavior::RunResult
 cv::Mat render_state(const scenario::Scenario& scenario, const std::vector<Vec2>& object_positions,
                      const std::vector<double>& object_angles, const scenario::Pose& robot,
                      const std::vector<Vec2>& trajectory, double time, const TopDownOptions& options = {});
+
+/// render_state() of `simulator` now: its scenario with the objects and the
+/// robot where the simulator has them, at its time.
+cv::Mat render_simulator(const sim::Simulator& simulator, const std::vector<Vec2>& trajectory,
+                         const TopDownOptions& options = {});
 
 }  // namespace terraclean::render
