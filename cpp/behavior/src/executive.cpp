@@ -8,18 +8,6 @@ namespace terraclean::behavior {
 
 namespace {
 
-/// True if the robot's circumscribed circle at `pose` is a place the planner
-/// can start a path from: inside the territory and clear of every object.
-bool valid_start(const scenario::Scenario& scenario, const WorldView& view) {
-  const double radius = scenario.robot.circumradius();
-  if (!scenario.territory.contains_disc({view.robot.position, radius})) {
-    return false;
-  }
-  return std::none_of(view.objects.begin(), view.objects.end(), [&](const scenario::Object& object) {
-    return (object.position - view.robot.position).norm() < object.radius + radius;
-  });
-}
-
 std::string describe_failures(const planning::Decision& decision) {
   std::string text = "no object can be pushed:";
   for (const auto& failure : decision.failures) {
@@ -32,6 +20,16 @@ std::string describe_failures(const planning::Decision& decision) {
 constexpr double kRecoverTime = 0.5;
 
 }  // namespace
+
+bool valid_start(const scenario::Scenario& scenario, const WorldView& view) {
+  const double radius = scenario.robot.circumradius();
+  if (!scenario.territory.contains_disc({view.robot.position, radius})) {
+    return false;
+  }
+  return std::none_of(view.objects.begin(), view.objects.end(), [&](const scenario::Object& object) {
+    return (object.position - view.robot.position).norm() < object.radius + radius;
+  });
+}
 
 Executive::Executive(const scenario::Scenario& scenario, const ExecutiveConfig& config)
     : scenario_(scenario), config_(config), planner_(config.planner), skill_(scenario.robot, config.skill()) {}

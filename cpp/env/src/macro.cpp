@@ -17,7 +17,6 @@ namespace terraclean::env {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-using geometry::Vec2;
 
 double seconds_since(Clock::time_point began) {
   return std::chrono::duration<double>(Clock::now() - began).count();
@@ -32,23 +31,6 @@ std::vector<scenario::Object> objects_now(const scenario::Scenario& scenario, co
     objects[i].angle = states[i].angle;
   }
   return objects;
-}
-
-/// True if the robot's circumscribed circle is a place a path can start
-/// from: inside the territory and clear of the objects on it.
-bool valid_start(const scenario::Scenario& scenario, const sim::Simulator& simulator) {
-  const Vec2 at = simulator.robot().pose.position;
-  const double radius = scenario.robot.circumradius();
-  if (!scenario.territory.contains_disc({at, radius})) {
-    return false;
-  }
-  const auto& states = simulator.objects();
-  for (std::size_t i = 0; i < states.size(); ++i) {
-    if (!states[i].removed && (states[i].position - at).norm() < scenario.objects[i].radius + radius) {
-      return false;
-    }
-  }
-  return true;
 }
 
 }  // namespace
@@ -94,7 +76,8 @@ StepResult Env::step_macro(std::size_t action) {
   if (!push) {
     // The robot waits one control period; where no path can start from its
     // place, it backs away instead, as the executive does.
-    const double back = valid_start(*scenario_, *simulator_) ? 0.0 : -config_.executive.control.back_off_speed;
+    const bool can_start = behavior::valid_start(*scenario_, behavior::SimPerception(*simulator_).observe());
+    const double back = can_start ? 0.0 : -config_.executive.control.back_off_speed;
     for (int k = 0; k < substeps_; ++k) {
       physics_step({back, back}, result, outside_time);
     }

@@ -40,6 +40,11 @@ struct ExecutiveConfig {
   PushSkillConfig skill() const { return {control, moved_tolerance, path_time_limit}; }
 };
 
+/// True if the robot's circumscribed circle, where `view` has it, is a place
+/// the planner can start a path from: inside `scenario`'s territory and clear
+/// of every object on it. Where it is not, the robot backs away first.
+bool valid_start(const scenario::Scenario& scenario, const WorldView& view);
+
 /// Called now and then with the simulated time [s], so that long runs can
 /// show progress. Returning false stops the run (outcome timeout).
 using RunProgress = std::function<bool(double time)>;
