@@ -69,15 +69,15 @@ py::tuple step_tuple(const env::StepResult& result, py::dict info) {
 /// A macro action from Python: an integer (a Python int or a NumPy integer
 /// scalar or 0-d array) in [0, count).
 std::size_t macro_action(const py::handle& action, std::size_t count) {
-  const py::object index = py::module_::import("operator").attr("index");
-  long long value = 0;
-  try {
-    const py::object integer = index(action);
-    value = integer.cast<long long>();
-  } catch (const py::error_already_set&) {
+  // operator.index(): ints and NumPy integer scalars and 0-d arrays, but
+  // not floats or strings.
+  const py::object integer = py::reinterpret_steal<py::object>(PyNumber_Index(action.ptr()));
+  if (!integer) {
+    PyErr_Clear();
     throw py::value_error("macro action must be an integer in [0, " + std::to_string(count) + "), got " +
                           py::repr(action).cast<std::string>());
   }
+  const long long value = integer.cast<long long>();
   if (value < 0 || static_cast<unsigned long long>(value) >= count) {
     throw py::value_error("macro action must be in [0, " + std::to_string(count) + "), got " + std::to_string(value));
   }
