@@ -29,6 +29,8 @@ namespace {
 using Json = nlohmann::ordered_json;
 using scenario::Problem;
 using scenario::ScenarioError;
+using scenario::pointer_key;
+using scenario::value_text;
 
 // ---------------------------------------------------------------- writing --
 
@@ -65,72 +67,6 @@ Json push_json(const Push& push, const std::string& path) {
 }
 
 // ---------------------------------------------------------------- reading --
-
-/// The longest value text quoted in a problem [characters].
-constexpr std::size_t kValueTextLimit = 60;
-
-/// Appends `value` on one line to `out`, stopping once `out` is longer than
-/// kValueTextLimit (so the recursion is as shallow as the text is short).
-/// Unlike nlohmann's dump, NaN and infinities are spelled out.
-void append_value_text(const Json& value, std::string& out) {
-  if (out.size() > kValueTextLimit) return;
-  if (value.is_number_float() && !std::isfinite(value.get<double>())) {
-    const double number = value.get<double>();
-    out += std::isnan(number) ? "NaN" : number > 0 ? "Infinity" : "-Infinity";
-  } else if (value.is_array()) {
-    out += '[';
-    bool first = true;
-    for (const Json& item : value) {
-      if (!first) out += ", ";
-      first = false;
-      append_value_text(item, out);
-      if (out.size() > kValueTextLimit) return;
-    }
-    out += ']';
-  } else if (value.is_object()) {
-    out += '{';
-    bool first = true;
-    for (const auto& [key, item] : value.items()) {
-      if (!first) out += ", ";
-      first = false;
-      out += Json(key).dump(-1, ' ', false, Json::error_handler_t::replace) + ": ";
-      append_value_text(item, out);
-      if (out.size() > kValueTextLimit) return;
-    }
-    out += '}';
-  } else {
-    out += value.dump(-1, ' ', false, Json::error_handler_t::replace);  // bad UTF-8 becomes U+FFFD
-  }
-}
-
-/// A JSON value as quoted in a problem: one line, cut to about 60 characters.
-std::string value_text(const Json& value) {
-  std::string text;
-  append_value_text(value, text);
-  if (text.size() > kValueTextLimit) {
-    std::size_t cut = kValueTextLimit - 3;
-    while (cut > 0 && (static_cast<unsigned char>(text[cut]) & 0xC0U) == 0x80U) {
-      --cut;  // do not split a UTF-8 sequence
-    }
-    text = text.substr(0, cut) + "...";
-  }
-  return text;
-}
-
-/// JSON pointer escaping of one key (RFC 6901).
-std::string pointer_key(std::string_view key) {
-  std::string escaped;
-  for (const char c : key) {
-    if (c == '~') {
-      escaped += "~0";
-    } else if (c == '/') {
-      escaped += "~1";
-    } else {
-      escaped += c;
-    }
-  }
-  return escaped;
-}
 
 /// The quoted names of an enum's values, e.g. "\"cleared\", \"impossible\"".
 template <typename Enum>

@@ -21,21 +21,6 @@ using Json = nlohmann::ordered_json;
 using geometry::Vec2;
 using detail::json_text;
 
-/// JSON pointer escaping of one key (RFC 6901).
-std::string pointer_key(std::string_view key) {
-  std::string escaped;
-  for (const char c : key) {
-    if (c == '~') {
-      escaped += "~0";
-    } else if (c == '/') {
-      escaped += "~1";
-    } else {
-      escaped += c;
-    }
-  }
-  return escaped;
-}
-
 /// Walks the document, filling a Scenario and collecting problems.
 class Reader {
  public:

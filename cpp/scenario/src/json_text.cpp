@@ -1,6 +1,7 @@
 #include "terraclean/scenario/json_text.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <utility>
 
 #include "terraclean/scenario/problem.hpp"
@@ -10,6 +11,43 @@ namespace terraclean::scenario {
 namespace {
 
 using Json = nlohmann::ordered_json;
+
+/// The longest value text quoted in a problem [characters].
+constexpr std::size_t kValueTextLimit = 60;
+
+/// Appends `value` on one line to `out`, stopping once `out` is longer than
+/// kValueTextLimit (so the recursion is as shallow as the text is short).
+/// Unlike nlohmann's dump, NaN and infinities are spelled out.
+void append_value_text(const Json& value, std::string& out) {
+  if (out.size() > kValueTextLimit) return;
+  if (value.is_number_float() && !std::isfinite(value.get<double>())) {
+    const double number = value.get<double>();
+    out += std::isnan(number) ? "NaN" : number > 0 ? "Infinity" : "-Infinity";
+  } else if (value.is_array()) {
+    out += '[';
+    bool first = true;
+    for (const Json& item : value) {
+      if (!first) out += ", ";
+      first = false;
+      append_value_text(item, out);
+      if (out.size() > kValueTextLimit) return;
+    }
+    out += ']';
+  } else if (value.is_object()) {
+    out += '{';
+    bool first = true;
+    for (const auto& [key, item] : value.items()) {
+      if (!first) out += ", ";
+      first = false;
+      out += Json(key).dump(-1, ' ', false, Json::error_handler_t::replace) + ": ";
+      append_value_text(item, out);
+      if (out.size() > kValueTextLimit) return;
+    }
+    out += '}';
+  } else {
+    out += value.dump(-1, ' ', false, Json::error_handler_t::replace);  // bad UTF-8 becomes U+FFFD
+  }
+}
 
 /// "line L, column C" of the 1-based byte offset `byte` (as nlohmann counts).
 std::string position_text(std::string_view text, std::size_t byte) {
@@ -79,6 +117,35 @@ Json parse_json_text(std::string_view text, const std::string& source) {
   } catch (const Json::exception& error) {
     throw ScenarioError(source, {{"", "malformed JSON: " + parse_error_reason(error.what()), ""}});
   }
+}
+
+/// A JSON value as quoted in a problem: one line, cut to about 60 characters.
+std::string value_text(const Json& value) {
+  std::string text;
+  append_value_text(value, text);
+  if (text.size() > kValueTextLimit) {
+    std::size_t cut = kValueTextLimit - 3;
+    while (cut > 0 && (static_cast<unsigned char>(text[cut]) & 0xC0U) == 0x80U) {
+      --cut;  // do not split a UTF-8 sequence
+    }
+    text = text.substr(0, cut) + "...";
+  }
+  return text;
+}
+
+/// JSON pointer escaping of one key (RFC 6901).
+std::string pointer_key(std::string_view key) {
+  std::string escaped;
+  for (const char c : key) {
+    if (c == '~') {
+      escaped += "~0";
+    } else if (c == '/') {
+      escaped += "~1";
+    } else {
+      escaped += c;
+    }
+  }
+  return escaped;
 }
 
 }  // namespace terraclean::scenario

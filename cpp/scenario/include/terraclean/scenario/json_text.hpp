@@ -18,4 +18,11 @@ inline constexpr int kMaxJsonNesting = 64;
 /// number beyond the range of a double.
 nlohmann::ordered_json parse_json_text(std::string_view text, const std::string& source);
 
+/// A JSON value as quoted in a problem: one line, cut to about 60 characters,
+/// with NaN and infinities spelled out.
+std::string value_text(const nlohmann::ordered_json& value);
+
+/// JSON pointer escaping of one key (RFC 6901): `~` as `~0`, `/` as `~1`.
+std::string pointer_key(std::string_view key);
+
 }  // namespace terraclean::scenario
