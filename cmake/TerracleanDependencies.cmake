@@ -14,7 +14,7 @@ endmacro()
 terraclean_require(Eigen3 libeigen3-dev 3.3 NO_MODULE)
 terraclean_require(nlohmann_json nlohmann-json3-dev 3.10)
 terraclean_require(box2d libbox2d-dev 2.4)
-terraclean_require(OpenCV "libopencv-dev libopencv-contrib-dev" 4.5 COMPONENTS core imgproc imgcodecs videoio)
+terraclean_require(OpenCV "libopencv-dev libopencv-contrib-dev" 4.5 COMPONENTS core imgproc imgcodecs videoio calib3d aruco)
 terraclean_require(CLI11 libcli11-dev 2.0)
 
 if(TERRACLEAN_BUILD_TESTS)

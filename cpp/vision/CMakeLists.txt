@@ -1,0 +1,13 @@
+# The overhead camera: pinhole model and calibration, the synthetic camera
+# that renders a simulator state, and the detector and tracker that read
+# frames back into floor coordinates (ARCHITECTURE.md, "Layers": cpp/vision).
+add_library(terraclean_vision
+  src/camera.cpp
+  src/calibration.cpp
+  src/calibration_json.cpp)
+add_library(terraclean::vision ALIAS terraclean_vision)
+target_include_directories(terraclean_vision PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(terraclean_vision
+  PUBLIC terraclean::scenario opencv_core opencv_imgproc
+  PRIVATE opencv_calib3d opencv_aruco)
+terraclean_target_defaults(terraclean_vision)

@@ -1,0 +1,67 @@
+#include "terraclean/vision/calibration.hpp"
+
+#include <Eigen/Dense>
+#include <cmath>
+
+namespace terraclean::vision {
+
+namespace {
+
+Vec2 apply_homography(const Eigen::Matrix3d& h, const Vec2& p) {
+  const Eigen::Vector3d mapped = h * Eigen::Vector3d(p.x(), p.y(), 1.0);
+  return {mapped.x() / mapped.z(), mapped.y() / mapped.z()};
+}
+
+}  // namespace
+
+Calibration::Calibration(ImageSize image, const Eigen::Matrix3d& image_to_floor, std::optional<Intrinsics> intrinsics,
+                         std::optional<Distortion> distortion)
+    : image_(image),
+      image_to_floor_(image_to_floor / image_to_floor(2, 2)),
+      floor_to_image_(image_to_floor.inverse()),
+      intrinsics_(intrinsics),
+      distortion_(distortion) {
+  floor_to_image_ /= floor_to_image_(2, 2);
+  if (distortion_ && !intrinsics_) {
+    throw CalibrationError("a distortion model needs the camera matrix too");
+  }
+}
+
+Calibration Calibration::of(const PinholeCamera& camera) {
+  const Eigen::Matrix3d image_to_floor = camera.floor_to_image().inverse();
+  if (camera.distortion().none()) {
+    return Calibration(camera.image(), image_to_floor);
+  }
+  return Calibration(camera.image(), image_to_floor, camera.intrinsics(), camera.distortion());
+}
+
+Vec2 Calibration::undistort(const Vec2& pixel) const {
+  if (!intrinsics_ || !distortion_ || distortion_->none()) {
+    return pixel;
+  }
+  const Intrinsics& k = *intrinsics_;
+  const Vec2 normalised = distortion_->remove({(pixel.x() - k.cx) / k.fx, (pixel.y() - k.cy) / k.fy});
+  return {k.fx * normalised.x() + k.cx, k.fy * normalised.y() + k.cy};
+}
+
+Vec2 Calibration::distort(const Vec2& undistorted) const {
+  if (!intrinsics_ || !distortion_ || distortion_->none()) {
+    return undistorted;
+  }
+  const Intrinsics& k = *intrinsics_;
+  const Vec2 distorted = distortion_->apply({(undistorted.x() - k.cx) / k.fx, (undistorted.y() - k.cy) / k.fy});
+  return {k.fx * distorted.x() + k.cx, k.fy * distorted.y() + k.cy};
+}
+
+Vec2 Calibration::to_floor(const Vec2& pixel) const { return apply_homography(image_to_floor_, undistort(pixel)); }
+
+Vec2 Calibration::to_image(const Vec2& floor) const { return distort(apply_homography(floor_to_image_, floor)); }
+
+double Calibration::metres_per_pixel(const Vec2& floor) const {
+  const Vec2 pixel = to_image(floor);
+  const Vec2 right = to_floor(pixel + Vec2{1.0, 0.0}) - floor;
+  const Vec2 down = to_floor(pixel + Vec2{0.0, 1.0}) - floor;
+  return std::sqrt(std::abs(geometry::cross(right, down)));
+}
+
+}  // namespace terraclean::vision
