@@ -36,6 +36,7 @@
 
 #include "motor_model.hpp"
 #include "terraclean/geometry/oriented_rect.hpp"
+#include "terraclean/geometry/separation.hpp"
 #include "terraclean/scenario/rng.hpp"
 
 namespace terraclean::sim {
@@ -60,50 +61,6 @@ double mean_radius_of_rectangle(double w, double h) {
     }
   }
   return sum / (n * n);
-}
-
-/// Projection interval of points (any range of Vec2) on an axis.
-template <typename Points>
-std::pair<double, double> project(const Points& points, const Vec2& axis) {
-  double lo = std::numeric_limits<double>::infinity();
-  double hi = -lo;
-  for (const Vec2& p : points) {
-    const double d = p.dot(axis);
-    lo = std::min(lo, d);
-    hi = std::max(hi, d);
-  }
-  return {lo, hi};
-}
-
-bool separated_on(const Vec2& axis, const std::array<Vec2, 4>& corners, const std::vector<Vec2>& polygon) {
-  const auto [a_lo, a_hi] = project(corners, axis);
-  const auto [b_lo, b_hi] = project(polygon, axis);
-  return a_hi <= b_lo || b_hi <= a_lo;
-}
-
-/// True if the rectangle shares no interior point with the closed territory
-/// (touching counts as outside). A disc territory: the distance from its
-/// centre to the rectangle is at least its radius. A convex polygon:
-/// separating-axis test on the rectangle's two axes and the polygon's edge
-/// normals.
-bool rect_outside(const geometry::ConvexRegion& territory, const geometry::OrientedRect& rect) {
-  if (territory.is_circle()) {
-    return rect.distance_to(territory.center()) >= territory.radius();
-  }
-  const std::array<Vec2, 4> corners = rect.corners();
-  const Vec2 u = rect.axis();
-  if (separated_on(u, corners, territory.vertices()) ||
-      separated_on(Vec2{-u.y(), u.x()}, corners, territory.vertices())) {
-    return true;
-  }
-  const std::vector<Vec2>& v = territory.vertices();
-  for (std::size_t i = 0; i < v.size(); ++i) {
-    const Vec2 edge = v[(i + 1) % v.size()] - v[i];
-    if (separated_on(Vec2{edge.y(), -edge.x()}, corners, v)) {
-      return true;
-    }
-  }
-  return false;
 }
 
 }  // namespace
@@ -222,7 +179,7 @@ Simulator::World::World(const scenario::Scenario& s, const SimOptions& o)
     objects.push_back(state);
   }
   update_states();
-  robot_outside = rect_outside(scenario.territory, footprint());
+  robot_outside = geometry::rect_outside(scenario.territory, footprint());
 }
 
 geometry::OrientedRect Simulator::World::footprint() const {
@@ -274,7 +231,7 @@ void Simulator::World::step(const WheelCommand& command) {
     const scenario::Object& object = scenario.objects[i];
     const bool outside =
         object.shape == scenario::ObjectShape::box
-            ? rect_outside(scenario.territory,
+            ? geometry::rect_outside(scenario.territory,
                            geometry::OrientedRect(state.position, object.size.x(), object.size.y(), state.angle))
             : scenario.territory.disc_outside(geometry::Disc{state.position, object.radius});
     if (outside) {
@@ -284,7 +241,7 @@ void Simulator::World::step(const WheelCommand& command) {
     }
   }
 
-  robot_outside = rect_outside(scenario.territory, footprint());
+  robot_outside = geometry::rect_outside(scenario.territory, footprint());
   if (robot_outside) {
     time_outside += dt;
     stretch_outside += dt;
