@@ -94,5 +94,45 @@ TEST(Executive, SpacedGeneratedScenariosAreCleared) {
   EXPECT_EQ(cleared, kSeeds);
 }
 
+/// Ground truth, but the pose is lost for a stretch of ticks.
+class LosingPerception final : public Perception {
+ public:
+  LosingPerception(const sim::Simulator& simulator, int lost_from, int lost_until)
+      : truth_(simulator), lost_from_(lost_from), lost_until_(lost_until) {}
+  WorldView observe() override {
+    WorldView view = truth_.observe();
+    view.robot_lost = tick_ >= lost_from_ && tick_ < lost_until_;
+    ++tick_;
+    return view;
+  }
+
+ private:
+  SimPerception truth_;
+  int lost_from_;
+  int lost_until_;
+  int tick_ = 0;
+};
+
+TEST(Executive, StandsStillWhileThePoseIsLostThenCarriesOn) {
+  const auto scenario = test::make_scenario(ConvexRegion::circle({0, 0}, 0.5), -0.2, -0.1, {{"can", 0.25, 0.1}});
+  sim::Simulator simulator(scenario);
+  LosingPerception perception(simulator, 30, 90);
+  Executive executive(scenario);
+  WorldView view = perception.observe();
+  executive.begin(view);
+  for (int tick = 1; tick < 2000; ++tick) {
+    const auto wheels = executive.tick(view);
+    if (!wheels) break;
+    if (view.robot_lost) {
+      EXPECT_EQ(wheels->left, 0.0);
+      EXPECT_EQ(wheels->right, 0.0);
+    }
+    simulator.step({wheels->left, wheels->right});
+    view = perception.observe();
+  }
+  ASSERT_EQ(executive.result().outcome, RunOutcome::cleared) << executive.result().reason;
+  EXPECT_GE(executive.result().replans, 1u);
+}
+
 }  // namespace
 }  // namespace terraclean::behavior

@@ -73,6 +73,15 @@ std::optional<control::WheelSpeeds> Executive::tick(const WorldView& view) {
            view);
     return std::nullopt;
   }
+  if (view.robot_lost) {
+    // Without a pose every command is a guess: stand still, and plan afresh
+    // from wherever the robot is found again.
+    if (phase_ == Phase::skill || phase_ == Phase::recover) {
+      ++result_.replans;
+      phase_ = Phase::plan;
+    }
+    return control::WheelSpeeds{0.0, 0.0};
+  }
   for (;;) {
     if (phase_ == Phase::plan) {
       if (view.objects.empty()) {

@@ -4,6 +4,8 @@
 /// heading, push, check, repeat; re-plan whenever objects moved or a push
 /// failed. It sees the world only through Perception and moves the robot only
 /// through RobotDriver, so the same loop runs in simulation and on hardware.
+/// While the view says the robot is lost, it stands still, and plans afresh
+/// once the robot is found.
 
 #include <cstddef>
 #include <functional>

@@ -1,6 +1,6 @@
 #pragma once
 /// What the executive sees: the world interface of the sense-plan-act loop.
-/// Simulator ground truth now (sim_link.hpp), the vision pipeline later.
+/// Simulator ground truth (sim_link.hpp) or the camera (vision_perception.hpp).
 
 #include <vector>
 
@@ -15,6 +15,7 @@ struct WorldView {
   std::vector<scenario::Object> objects; ///< Objects still on the territory, where they are now.
   std::vector<scenario::Object> gone;    ///< Objects already out, where they are now.
   double outside_for = 0.0;              ///< How long the robot's body has been fully outside, at a stretch [s].
+  bool robot_lost = false;               ///< The robot's pose is not known (no marker for several frames, or no camera): stop.
 };
 
 class Perception {
