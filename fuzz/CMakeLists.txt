@@ -19,3 +19,7 @@ endfunction()
 terraclean_add_fuzzer(fuzz_scenario_loader terraclean::scenario)
 terraclean_add_fuzzer(fuzz_plan_loader terraclean::planning)
 terraclean_add_fuzzer(fuzz_planner terraclean::planning)
+terraclean_add_fuzzer(fuzz_frame_decoder terraclean::firmware)
+if(NOT TERRACLEAN_LIBFUZZER)
+  target_link_libraries(fuzz_frame_decoder PRIVATE terraclean::scenario)  # the standalone driver's Rng
+endif()

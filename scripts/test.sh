@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Runs every test: the C++ suite (GoogleTest under CTest), short fuzz runs of
-# the scenario loader, the plan reader and the planner under AddressSanitizer
+# the scenario loader, the plan reader, the planner and the robot link's frame
+# decoder under AddressSanitizer
 # and UndefinedBehaviorSanitizer, and the Python suite (pytest) against the
 # installed package.
 #
@@ -19,11 +20,11 @@ bash scripts/setup.sh
 echo "==> C++ tests (CTest)"
 ctest --test-dir "$TERRACLEAN_BUILD_DIR" --output-on-failure -j "$jobs"
 
-echo "==> fuzzing the scenario loader, the plan reader and the planner with ASan + UBSan"
+echo "==> fuzzing the scenario loader, the plan reader, the planner and the frame decoder with ASan + UBSan"
 cmake -S . -B build/sanitize -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DTERRACLEAN_SANITIZE=address,undefined -DTERRACLEAN_BUILD_FUZZERS=ON \
   -DTERRACLEAN_BUILD_TESTS=OFF -DTERRACLEAN_BUILD_PYTHON=OFF >/dev/null
-cmake --build build/sanitize --target fuzz_scenario_loader fuzz_plan_loader fuzz_planner -j "$jobs"
+cmake --build build/sanitize --target fuzz_scenario_loader fuzz_plan_loader fuzz_planner fuzz_frame_decoder -j "$jobs"
 seconds=${TERRACLEAN_FUZZ_SECONDS:-20}
 plan_seeds=build/sanitize/plan-seeds
 mkdir -p "$plan_seeds"
@@ -35,6 +36,7 @@ export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktra
 build/sanitize/fuzz/fuzz_scenario_loader --seconds "$seconds" examples/*.json
 build/sanitize/fuzz/fuzz_plan_loader --seconds "$seconds" "$plan_seeds"/*.json
 build/sanitize/fuzz/fuzz_planner --seconds "$seconds" examples/*.json
+build/sanitize/fuzz/fuzz_frame_decoder --seconds "$seconds" fuzz/corpus/frames/*.bin
 
 echo "==> Python tests (pytest)"
 .venv/bin/python -m pytest
