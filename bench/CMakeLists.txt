@@ -27,3 +27,7 @@ terraclean_target_defaults(bench_sim)
 add_executable(bench_env bench_env.cpp)
 target_link_libraries(bench_env PRIVATE terraclean::env benchmark::benchmark)
 terraclean_target_defaults(bench_env)
+
+add_executable(bench_vision bench_vision.cpp)
+target_link_libraries(bench_vision PRIVATE terraclean::vision benchmark::benchmark)
+terraclean_target_defaults(bench_vision)

@@ -3,11 +3,15 @@
 # frames back into floor coordinates (ARCHITECTURE.md, "Layers": cpp/vision).
 add_library(terraclean_vision
   src/camera.cpp
+  src/camera_renderer.cpp
+  src/camera_noise.cpp
   src/calibration.cpp
-  src/calibration_json.cpp)
+  src/calibration_json.cpp
+  src/frame_source.cpp)
+
 add_library(terraclean::vision ALIAS terraclean_vision)
 target_include_directories(terraclean_vision PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(terraclean_vision
-  PUBLIC terraclean::scenario opencv_core opencv_imgproc
+  PUBLIC terraclean::scenario opencv_core opencv_imgproc opencv_videoio
   PRIVATE opencv_calib3d opencv_aruco)
 terraclean_target_defaults(terraclean_vision)
