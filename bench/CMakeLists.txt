@@ -31,3 +31,12 @@ terraclean_target_defaults(bench_env)
 add_executable(bench_vision bench_vision.cpp)
 target_link_libraries(bench_vision PRIVATE terraclean::vision benchmark::benchmark)
 terraclean_target_defaults(bench_vision)
+
+add_executable(bench_vision_detect bench_vision_detect.cpp)
+target_link_libraries(bench_vision_detect PRIVATE terraclean::vision benchmark::benchmark)
+terraclean_target_defaults(bench_vision_detect)
+
+# The detector's accuracy sweep over noise levels and cameras (plain main).
+add_executable(bench_vision_accuracy vision_accuracy.cpp)
+target_link_libraries(bench_vision_accuracy PRIVATE terraclean::vision)
+terraclean_target_defaults(bench_vision_accuracy)

@@ -7,8 +7,15 @@ add_library(terraclean_vision
   src/camera_noise.cpp
   src/calibration.cpp
   src/calibration_json.cpp
-  src/frame_source.cpp)
-
+  src/frame_source.cpp
+  src/detection_overlay.cpp
+  src/scene_calibration.cpp
+  src/frame_pixels.cpp
+  src/floor_contour.cpp
+  src/territory_outline.cpp
+  src/detector.cpp
+  src/tracker.cpp
+  src/detections_json.cpp)
 add_library(terraclean::vision ALIAS terraclean_vision)
 target_include_directories(terraclean_vision PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(terraclean_vision
