@@ -33,10 +33,20 @@ RunResult simulate(const scenario::Scenario& scenario, const SimulateOptions& op
   sim_options.seed = options.seed;
   sim_options.odometry_noise = options.odometry_noise;
   sim::Simulator simulator(scenario, sim_options);
-  SimPerception perception(simulator);
   SimDriver driver(simulator, options.observer);
   Executive executive(scenario, options.executive);
-  RunResult result = executive.run(perception, driver, options.progress);
+  RunResult result;
+  if (options.perception == PerceptionKind::vision) {
+    const vision::PinholeCamera camera = framing_camera(scenario, options.camera);
+    vision::CameraNoise noise = options.camera.noise;
+    noise.seed = options.seed;
+    SimCamera frames(simulator, camera, noise);
+    VisionPerception perception(scenario, frames, vision::Calibration::of(camera), options.frame_observer);
+    result = executive.run(perception, driver, options.progress);
+  } else {
+    SimPerception perception(simulator);
+    result = executive.run(perception, driver, options.progress);
+  }
   for (const auto& state : simulator.objects()) {
     result.objects.push_back({state.id, state.position, state.removed, state.removed_at});
   }

@@ -6,6 +6,8 @@
 #include <functional>
 
 #include "terraclean/behavior/executive.hpp"
+#include "terraclean/behavior/sim_camera.hpp"
+#include "terraclean/behavior/vision_perception.hpp"
 #include "terraclean/sim/simulator.hpp"
 
 namespace terraclean::behavior {
@@ -42,16 +44,27 @@ class SimDriver final : public RobotDriver {
   StepObserver observer_;
 };
 
+/// What the executive sees the simulated world through.
+enum class PerceptionKind {
+  truth,   ///< The simulator's ground truth (SimPerception).
+  vision,  ///< The synthetic camera's frames, through the detector and tracker (VisionPerception).
+};
+
 struct SimulateOptions {
-  std::uint64_t seed = 0;          ///< Seeds the simulator's noise.
+  std::uint64_t seed = 0;          ///< Seeds the simulator's noise, and the camera's.
   double odometry_noise = 0.0;     ///< See sim::SimOptions.
   ExecutiveConfig executive;
+  PerceptionKind perception = PerceptionKind::truth;
+  SimCameraOptions camera;         ///< The camera, for PerceptionKind::vision (its noise seed is `seed`).
+  FrameObserver frame_observer;    ///< Optional, called with every camera frame (PerceptionKind::vision).
   RunProgress progress;            ///< Optional progress callback.
   StepObserver observer;           ///< Optional, called after every step.
 };
 
 /// Runs the closed-loop executive on a fresh simulator of `scenario`: the
 /// whole terraclean-run result, objects, time outside and collisions included.
+/// With PerceptionKind::vision, every control step renders a camera frame and
+/// the executive sees only what the detector finds in it.
 RunResult simulate(const scenario::Scenario& scenario, const SimulateOptions& options = {});
 
 }  // namespace terraclean::behavior
