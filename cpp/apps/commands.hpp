@@ -12,5 +12,7 @@ void add_plan_command(CLI::App& app, int& status);
 void add_simulate_command(CLI::App& app, int& status);
 void add_render_command(CLI::App& app, int& status);
 void add_examples_command(CLI::App& app, int& status);
+void add_detect_command(CLI::App& app, int& status);
+void add_calibrate_command(CLI::App& app, int& status);
 
 }  // namespace terraclean::apps

@@ -6,6 +6,8 @@
 #include "terraclean/scenario/file_io.hpp"
 #include "terraclean/scenario/generator.hpp"
 #include "terraclean/scenario/problem.hpp"
+#include "terraclean/vision/calibration.hpp"
+#include "terraclean/vision/frame_source.hpp"
 
 namespace terraclean::apps {
 
@@ -17,6 +19,12 @@ int run_reporting_errors(const std::function<int()>& command) {
     return kBadInput;
   } catch (const scenario::GeneratorError& error) {
     std::cerr << "terraclean generate: " << error.what() << '\n';
+    return kBadInput;
+  } catch (const vision::CalibrationError& error) {
+    std::cerr << "terraclean: " << error.what() << '\n';
+    return kBadInput;
+  } catch (const vision::CameraError& error) {
+    std::cerr << "terraclean: " << error.what() << '\n';
     return kBadInput;
   } catch (const std::invalid_argument& error) {
     std::cerr << "terraclean: " << error.what() << '\n';

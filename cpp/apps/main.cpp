@@ -20,6 +20,8 @@ int main(int argc, char** argv) {
   add_simulate_command(app, status);
   add_render_command(app, status);
   add_examples_command(app, status);
+  add_detect_command(app, status);
+  add_calibrate_command(app, status);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {

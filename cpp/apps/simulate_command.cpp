@@ -3,8 +3,10 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <numbers>
 #include <opencv2/videoio.hpp>
 #include <thread>
 
@@ -15,6 +17,7 @@
 #include "terraclean/render/run_picture.hpp"
 #include "terraclean/scenario/file_io.hpp"
 #include "terraclean/scenario/json.hpp"
+#include "terraclean/vision/detection_overlay.hpp"
 
 namespace terraclean::apps {
 
@@ -30,6 +33,10 @@ struct SimulateArguments {
   std::string output;
   std::string image;
   std::string video;
+  std::string perception = "truth";
+  double camera_tilt = 0.0;   // [deg]
+  double camera_noise = 1.0;  // 0: clean, 1: moderate
+  std::string camera_video;
   bool realtime = false;
   bool quiet = false;
 };
@@ -78,6 +85,36 @@ class VideoRecorder {
   double next_frame_ = 1.0 / kFramesPerSecond;
 };
 
+/// The synthetic camera's frames with the detections drawn on them, at the
+/// camera's own rate, into an MP4.
+class CameraRecorder {
+ public:
+  CameraRecorder(const std::string& path, const vision::PinholeCamera& camera) : path_(path), camera_(camera) {}
+
+  void observe(const vision::Frame& frame, const vision::Detections& detections) {
+    if (frame.time + 1e-9 < next_frame_) {
+      return;
+    }
+    next_frame_ += 1.0 / kFramesPerSecond;
+    cv::Mat picture = frame.image.clone();
+    vision::draw_detections(picture, detections, vision::Calibration::of(camera_));
+    if (!writer_.isOpened()) {
+      writer_.open(path_, cv::VideoWriter::fourcc('m', 'p', '4', 'v'), kFramesPerSecond, picture.size());
+      if (!writer_.isOpened()) {
+        throw std::invalid_argument("cannot write video " + path_ + " (OpenCV has no MP4 encoder here?)");
+      }
+    }
+    writer_.write(picture);
+  }
+
+ private:
+  static constexpr double kFramesPerSecond = 25.0;
+  std::string path_;
+  vision::PinholeCamera camera_;
+  cv::VideoWriter writer_;
+  double next_frame_ = 0.0;
+};
+
 int run_simulate(const SimulateArguments& args) {
   if (args.policy != "primitive") {
     throw std::invalid_argument("--policy must be primitive (the paper's model), got " + args.policy);
@@ -85,6 +122,29 @@ int run_simulate(const SimulateArguments& args) {
   const scenario::Scenario loaded = scenario::load_scenario(args.scenario);
   behavior::SimulateOptions options;
   options.seed = args.seed;
+  if (args.perception == "vision") {
+    options.perception = behavior::PerceptionKind::vision;
+  } else if (args.perception != "truth") {
+    throw std::invalid_argument("--perception must be truth or vision, got " + args.perception);
+  }
+  if (!(std::abs(args.camera_tilt) <= 60.0)) {
+    throw std::invalid_argument("--camera-tilt must be within [-60, 60] degrees, got " + std::to_string(args.camera_tilt));
+  }
+  if (!(args.camera_noise >= 0.0 && args.camera_noise <= 20.0)) {
+    throw std::invalid_argument("--camera-noise must be within [0, 20], got " + std::to_string(args.camera_noise));
+  }
+  options.camera.tilt = args.camera_tilt * std::numbers::pi / 180.0;
+  options.camera.noise = vision::CameraNoise::scaled(args.camera_noise);
+  if (!args.camera_video.empty() && options.perception != behavior::PerceptionKind::vision) {
+    throw std::invalid_argument("--camera-video needs --perception vision");
+  }
+  std::unique_ptr<CameraRecorder> camera_video;
+  if (!args.camera_video.empty()) {
+    camera_video = std::make_unique<CameraRecorder>(args.camera_video, behavior::framing_camera(loaded, options.camera));
+    options.frame_observer = [&](const vision::Frame& frame, const vision::Detections& detections) {
+      camera_video->observe(frame, detections);
+    };
+  }
   std::unique_ptr<VideoRecorder> video;
   if (!args.video.empty()) {
     video = std::make_unique<VideoRecorder>(args.video, loaded);
@@ -123,7 +183,7 @@ int run_simulate(const SimulateArguments& args) {
     std::cout << text;
   } else if (!args.quiet) {
     std::cout << loaded.name << ": " << behavior::summarize(run);
-    for (const auto* written : {&args.output, &args.image, &args.video}) {
+    for (const auto* written : {&args.output, &args.image, &args.video, &args.camera_video}) {
       if (!written->empty()) {
         std::cout << "wrote " << *written << '\n';
       }
@@ -145,6 +205,17 @@ void add_simulate_command(CLI::App& app, int& status) {
   command->add_option("-o,--output", args->output, "Write the run JSON to this file");
   command->add_option("--image", args->image, "Draw the final state and the robot's trajectory into this PNG");
   command->add_option("--video", args->video, "Record the run as an MP4 video (25 frames per simulated second)");
+  command->add_option("--perception", args->perception,
+                      "What the executive sees: truth (the simulator's state) or vision (the synthetic camera's "
+                      "frames, through the detector)")
+      ->capture_default_str();
+  command->add_option("--camera-tilt", args->camera_tilt, "With vision: the camera's tilt from vertical [deg]")
+      ->capture_default_str();
+  command->add_option("--camera-noise", args->camera_noise,
+                      "With vision: image noise, 0 (clean) to 1 (moderate) and beyond")
+      ->capture_default_str();
+  command->add_option("--camera-video", args->camera_video,
+                      "With vision: record the camera's frames, detections drawn, as an MP4 (25 frames per second)");
   command->add_flag("--realtime", args->realtime, "Run no faster than real time");
   command->add_flag("-q,--quiet", args->quiet, "Print nothing but errors");
   command->callback([args, &status] { status = run_reporting_errors([&] { return run_simulate(*args); }); });

@@ -27,3 +27,10 @@ endforeach()
 if(TARGET test_planning)
   target_sources(test_planning PRIVATE support/plan_checker.cpp)
 endif()
+
+
+# The vision tests also run `terraclean detect` on a picture they draw.
+if(TARGET test_vision AND TARGET terraclean_cli)
+  target_compile_definitions(test_vision PRIVATE TERRACLEAN_CLI="$<TARGET_FILE:terraclean_cli>")
+  add_dependencies(test_vision terraclean_cli)
+endif()
