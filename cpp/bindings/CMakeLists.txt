@@ -11,8 +11,9 @@ pybind11_add_module(_core
   bind_planning.cpp
   bind_behavior.cpp
   bind_env.cpp
-  bind_vector_env.cpp)
-target_link_libraries(_core PRIVATE terraclean::scenario terraclean::planning terraclean::behavior terraclean::env terraclean::render opencv_imgcodecs)
+  bind_vector_env.cpp
+  bind_vision.cpp)
+target_link_libraries(_core PRIVATE terraclean::scenario terraclean::planning terraclean::behavior terraclean::env terraclean::render terraclean::vision opencv_imgcodecs opencv_imgproc)
 target_compile_definitions(_core PRIVATE TERRACLEAN_VERSION="${PROJECT_VERSION}")
 terraclean_target_defaults(_core)
 install(TARGETS _core LIBRARY DESTINATION terraclean)

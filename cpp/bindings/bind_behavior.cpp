@@ -4,6 +4,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <cmath>
 #include <string>
 
 #include "bindings.hpp"
@@ -101,7 +102,8 @@ void bind_behavior(py::module_& m) {
 
   m.def(
       "simulate",
-      [](const scenario::Scenario& s, const std::string& policy, std::uint64_t seed, double odometry_noise) {
+      [](const scenario::Scenario& s, const std::string& policy, std::uint64_t seed, double odometry_noise,
+         const std::string& perception, double camera_tilt, double camera_noise) {
         if (policy != "primitive") {
           throw py::value_error("policy must be 'primitive' (the paper's model), got '" + policy + "'");
         }
@@ -111,6 +113,19 @@ void bind_behavior(py::module_& m) {
         behavior::SimulateOptions options;
         options.seed = seed;
         options.odometry_noise = odometry_noise;
+        if (perception == "vision") {
+          options.perception = behavior::PerceptionKind::vision;
+        } else if (perception != "truth") {
+          throw py::value_error("perception must be 'truth' or 'vision', got '" + perception + "'");
+        }
+        if (!(std::abs(camera_tilt) <= 1.05)) {
+          throw py::value_error("camera_tilt must be within [-1.05, 1.05] rad, got " + std::to_string(camera_tilt));
+        }
+        if (!(camera_noise >= 0.0 && camera_noise <= 20.0)) {
+          throw py::value_error("camera_noise must be within [0, 20], got " + std::to_string(camera_noise));
+        }
+        options.camera.tilt = camera_tilt;
+        options.camera.noise = vision::CameraNoise::scaled(camera_noise);
         SimulatedRun result{s, {}};
         {
           py::gil_scoped_release release;
@@ -119,8 +134,11 @@ void bind_behavior(py::module_& m) {
         return result;
       },
       "scenario"_a, py::kw_only(), "policy"_a = "primitive", "seed"_a = 0, "odometry_noise"_a = 0.0,
+      "perception"_a = "truth", "camera_tilt"_a = 0.0, "camera_noise"_a = 1.0,
       "Run the closed-loop executive (the paper's Algorithm 3 with C++ motion control) in the Box2D simulator "
-      "until the territory is clear, nothing can be pushed, or the scenario's time limit passes.");
+      "until the territory is clear, nothing can be pushed, or the scenario's time limit passes. With "
+      "perception='vision' the executive sees only what the detector finds in the synthetic overhead camera's "
+      "frames (camera_tilt [rad] from vertical, camera_noise 0 clean to 1 moderate).");
 }
 
 }  // namespace terraclean::bindings

@@ -36,13 +36,6 @@ cv::Mat render_bgr(const env::Env& e, render::TopDownOptions options) {
   return render::render_simulator(e.simulator(), {}, options);
 }
 
-py::array_t<std::uint8_t> rgb_of(const cv::Mat& bgr) {
-  py::array_t<std::uint8_t> rgb({bgr.rows, bgr.cols, 3});
-  cv::Mat view(bgr.rows, bgr.cols, CV_8UC3, rgb.mutable_data());
-  cv::cvtColor(bgr, view, cv::COLOR_BGR2RGB);
-  return rgb;
-}
-
 py::array_t<std::uint8_t> image_array(env::Env& e) {
   std::vector<std::uint8_t> pixels;
   {
@@ -264,14 +257,7 @@ void bind_env(py::module_& m) {
   m.def(
       "encode_png",
       [](const py::array_t<std::uint8_t, py::array::c_style | py::array::forcecast>& rgb) {
-        if (rgb.ndim() != 3 || rgb.shape(2) != 3) {
-          throw py::value_error("image must be an (H, W, 3) uint8 RGB array");
-        }
-        const cv::Mat view(static_cast<int>(rgb.shape(0)), static_cast<int>(rgb.shape(1)), CV_8UC3,
-                           const_cast<std::uint8_t*>(rgb.data()));
-        cv::Mat bgr;
-        cv::cvtColor(view, bgr, cv::COLOR_RGB2BGR);
-        return png_bytes(bgr);
+        return png_bytes(bgr_of(rgb));
       },
       "rgb"_a, "PNG bytes of an (H, W, 3) uint8 RGB array.");
 }

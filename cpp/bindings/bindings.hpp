@@ -12,5 +12,6 @@ void bind_grid_astar(pybind11::module_& module);
 void bind_behavior(pybind11::module_& module);
 void bind_env(pybind11::module_& module);
 void bind_vector_env(pybind11::module_& module);
+void bind_vision(pybind11::module_& module);
 
 }  // namespace terraclean::bindings

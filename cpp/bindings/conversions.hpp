@@ -2,7 +2,10 @@
 // Small conversions that several bind_<part>.cpp files share: points as
 // tuples, path-like objects as strings, and pictures.
 
+#include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
+
+#include <cstdint>
 
 #include <opencv2/core.hpp>
 #include <string>
@@ -33,6 +36,13 @@ auto without_gil(Work&& work) {
   pybind11::gil_scoped_release release;
   return work();
 }
+
+/// A BGR picture as an (H, W, 3) uint8 RGB array.
+pybind11::array_t<std::uint8_t> rgb_of(const cv::Mat& bgr);
+
+/// An (H, W, 3) uint8 RGB array as a BGR picture; raises ValueError
+/// naming the shape if it is not one.
+cv::Mat bgr_of(const pybind11::array_t<std::uint8_t, pybind11::array::c_style | pybind11::array::forcecast>& rgb);
 
 /// `image` encoded as PNG bytes.
 pybind11::bytes png_bytes(const cv::Mat& image);

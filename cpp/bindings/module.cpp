@@ -14,4 +14,5 @@ PYBIND11_MODULE(_core, module) {
   terraclean::bindings::bind_behavior(module);
   terraclean::bindings::bind_env(module);
   terraclean::bindings::bind_vector_env(module);
+  terraclean::bindings::bind_vision(module);
 }

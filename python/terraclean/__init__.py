@@ -51,7 +51,7 @@ gymnasium.register(
     kwargs={"action_mode": "macro"},
 )
 
-from terraclean import envs, policies, vector  # noqa: E402  (they need the registrations above)
+from terraclean import envs, policies, vector, vision  # noqa: E402  (they need the registrations above)
 
 __all__ = [
     "GeneratorError",
@@ -74,6 +74,7 @@ __all__ = [
     "policies",
     "simulate",
     "vector",
+    "vision",
 ]
 
 

@@ -1,0 +1,172 @@
+"""The overhead camera from Python and the command line: rendered frames,
+detection, calibration files and calibration from the scene, and the whole
+clean-up run from the synthetic camera's pixels."""
+
+from __future__ import annotations
+
+import json
+import math
+import subprocess
+from concurrent.futures import ThreadPoolExecutor
+
+import numpy as np
+import pytest
+
+import terraclean
+from terraclean import _core, vision
+
+
+def run(cli, *args, timeout=120):
+    return subprocess.run([cli, *args], capture_output=True, text=True, timeout=timeout)
+
+
+@pytest.fixture(scope="module")
+def ring():
+    return terraclean.Scenario.load("kegelring")
+
+
+@pytest.fixture(scope="module")
+def camera(ring):
+    return vision.Camera.framing(ring)
+
+
+@pytest.fixture()
+def frame_files(tmp_path, ring, camera):
+    """A rendered frame as PNG and its exact calibration as JSON."""
+    png = tmp_path / "frame.png"
+    png.write_bytes(_core.encode_png(vision.render_camera(ring, camera=camera, seed=2)))
+    calib = tmp_path / "cam.json"
+    camera.calibration().save(calib)
+    return png, calib
+
+
+def test_render_camera_is_an_rgb_frame_reproducible_by_seed(ring, camera):
+    a = vision.render_camera(ring, camera=camera, seed=1)
+    assert a.shape == (720, 1280, 3) and a.dtype == np.uint8
+    assert np.array_equal(a, vision.render_camera(ring, camera=camera, seed=1))
+    assert not np.array_equal(a, vision.render_camera(ring, camera=camera, seed=2))
+    # Without noise, frames differ only by the seed's floor texture, not by the frame index.
+    clean = vision.render_camera(ring, camera=camera, noise=0.0, seed=9)
+    assert np.array_equal(clean, vision.render_camera(ring, camera=camera, noise=0.0, seed=9, frame=5))
+
+
+def test_detect_finds_the_scenario_in_its_frame(ring, camera):
+    seen = vision.detect(vision.render_camera(ring, camera=camera), camera.calibration(), scenario=ring)
+    assert seen["format"] == "terraclean-detections"
+    assert seen["territory"]["circle"]["radius"] == pytest.approx(0.5, abs=0.003)
+    assert len(seen["objects"]) == len(ring.objects)
+    truth = [o.position for o in ring.objects]
+    for found in seen["objects"]:
+        assert min(math.dist(found["position"], p) for p in truth) < 0.003
+        assert found["inside"]
+    pose = seen["robot"]["pose"]
+    assert math.dist(pose[:2], ring.robot.pose[:2]) < 0.003
+    assert seen["robot"]["stale"] is False
+
+
+def test_detect_rejects_a_frame_of_the_wrong_size(ring, camera):
+    with pytest.raises(ValueError, match="1280x720"):
+        vision.detect(np.zeros((100, 200, 3), np.uint8), camera.calibration())
+    with pytest.raises(ValueError, match=r"shape \(100, 200\)"):
+        vision.detect(np.zeros((100, 200), np.uint8), camera.calibration())
+
+
+def test_calibration_round_trips_and_errors_name_the_field(tmp_path, camera):
+    calibration = camera.calibration()
+    path = tmp_path / "cam.json"
+    calibration.save(path)
+    again = vision.Calibration.load(path)
+    assert again.to_dict() == calibration.to_dict()
+    assert again.to_floor(calibration.to_image((0.2, -0.1))) == pytest.approx((0.2, -0.1), abs=1e-9)
+    document = calibration.to_dict()
+    document["image_size"] = [-3, 720]
+    with pytest.raises(vision.CalibrationError, match=r"/image_size/0: must be a positive integer \(pixels\), got -3"):
+        vision.Calibration.from_dict(document)
+
+
+def test_camera_projects_and_tilts(camera):
+    u, v = camera.project((0.0, 0.0))
+    assert (u, v) == pytest.approx((639.5, 359.5))
+    assert camera.floor_point((u, v)) == pytest.approx((0.0, 0.0), abs=1e-12)
+    tilted = vision.Camera.overhead(tilt=math.radians(20), distortion=(-0.08, 0.02, 0.0, 0.0))
+    x, y = tilted.floor_point(tilted.project((0.3, 0.2)))
+    assert (x, y) == pytest.approx((0.3, 0.2), abs=1e-9)
+    with pytest.raises(ValueError, match="distortion"):
+        vision.Camera.overhead(distortion=(0.1,))
+
+
+def test_detect_command_prints_detections_json(cli, frame_files):
+    png, calib = frame_files
+    result = run(cli, "detect", str(png), "--calib", str(calib), "--json", "--scenario", "kegelring")
+    assert result.returncode == 0, result.stderr
+    seen = json.loads(result.stdout)
+    assert len(seen["objects"]) == 8
+    assert seen["robot"]["pose"][0] == pytest.approx(-0.02, abs=0.003)
+    summary = run(cli, "detect", str(png), "--calib", str(calib))
+    assert "8 objects (8 inside)" in summary.stdout
+
+
+def test_detect_command_draws_an_overlay(cli, frame_files, tmp_path):
+    png, calib = frame_files
+    overlay = tmp_path / "seen.png"
+    result = run(cli, "detect", str(png), "--calib", str(calib), "--overlay", str(overlay), "-q")
+    assert result.returncode == 0, result.stderr
+    assert overlay.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def test_detect_command_errors_exit_2_and_name_the_problem(cli, frame_files, tmp_path):
+    png, calib = frame_files
+    missing = run(cli, "detect", str(tmp_path / "none.png"), "--calib", str(calib))
+    assert missing.returncode == 2 and "cannot read image" in missing.stderr
+    bad = tmp_path / "bad.json"
+    document = json.loads(calib.read_text())
+    document["fov"] = 3
+    bad.write_text(json.dumps(document))
+    unknown = run(cli, "detect", str(png), "--calib", str(bad))
+    assert unknown.returncode == 2 and f"{bad}: /fov: unknown key, got 3" in unknown.stderr
+    camera = run(cli, "detect", "--camera", str(tmp_path / "none.mp4"), "--calib", str(calib))
+    assert camera.returncode == 2 and "cannot open camera source" in camera.stderr
+
+
+def test_calibrate_command_from_the_territory_outline(cli, frame_files, tmp_path, camera):
+    png, _ = frame_files
+    out = tmp_path / "from-ring.json"
+    result = run(cli, "calibrate", str(png), "--territory", "circle:0.5", "-o", str(out))
+    assert result.returncode == 0, result.stderr
+    calibration = vision.Calibration.load(out)
+    for point in [(0.0, 0.0), (0.4, 0.2), (-0.3, -0.35)]:
+        assert math.dist(calibration.to_floor(camera.project(point)), point) < 0.002
+
+
+def test_calibrate_command_errors_leave_no_file(cli, frame_files, tmp_path):
+    png, _ = frame_files
+    out = tmp_path / "never.json"
+    markers = run(cli, "calibrate", str(png), "--marker", "1:0,0", "--marker", "2:1,0", "--marker", "3:1,1",
+                  "--marker", "4:0,1", "-o", str(out))
+    assert markers.returncode == 2 and "floor marker 1 is not seen" in markers.stderr
+    bad = run(cli, "calibrate", str(png), "--marker", "1:zero,0", "-o", str(out))
+    assert bad.returncode == 2 and "'1:zero,0'" in bad.stderr
+    both = run(cli, "calibrate", str(png), "--territory", "circle:0.5", "--marker", "1:0,0", "-o", str(out))
+    assert both.returncode == 2
+    assert not out.exists()
+
+
+def test_simulate_command_runs_from_pixels(cli):
+    result = run(cli, "simulate", "kegelring", "--perception", "vision", "--json")
+    assert result.returncode == 0, result.stderr
+    assert json.loads(result.stdout)["outcome"] == "cleared"
+    wrong = run(cli, "simulate", "kegelring", "--perception", "sonar")
+    assert wrong.returncode == 2 and "--perception must be truth or vision, got sonar" in wrong.stderr
+
+
+def test_vision_clears_kegelring_in_two_minutes_for_nine_of_ten_seeds(ring):
+    """The issue's bar: at least 9 of 10 seeds, within 120 simulated seconds."""
+    with ThreadPoolExecutor(max_workers=2) as pool:  # simulate() releases the GIL
+        runs = list(pool.map(lambda seed: terraclean.simulate(ring, perception="vision", seed=seed), range(10)))
+    cleared = [r for r in runs if r.outcome == "cleared" and r.sim_time <= 120.0]
+    assert len(cleared) >= 9, [(r.outcome, r.reason) for r in runs]
+
+
+def test_vision_clears_kegelring_through_a_tilted_camera(ring):
+    run_ = terraclean.simulate(ring, perception="vision", camera_tilt=math.radians(20), seed=3)
+    assert run_.outcome == "cleared", run_.reason
