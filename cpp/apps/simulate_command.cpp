@@ -37,6 +37,7 @@ struct SimulateArguments {
   double camera_tilt = 0.0;   // [deg]
   double camera_noise = 1.0;  // 0: clean, 1: moderate
   std::string camera_video;
+  bool draw_detections = false;
   bool realtime = false;
   bool quiet = false;
 };
@@ -85,19 +86,23 @@ class VideoRecorder {
   double next_frame_ = 1.0 / kFramesPerSecond;
 };
 
-/// The synthetic camera's frames with the detections drawn on them, at the
-/// camera's own rate, into an MP4.
+/// The synthetic camera's frames, as the detector saw them or with the
+/// detections drawn on them, 25 per simulated second, into an MP4.
 class CameraRecorder {
  public:
-  CameraRecorder(const std::string& path, const vision::PinholeCamera& camera) : path_(path), camera_(camera) {}
+  CameraRecorder(const std::string& path, const vision::PinholeCamera& camera, bool draw)
+      : path_(path), camera_(camera), draw_(draw) {}
 
   void observe(const vision::Frame& frame, const vision::Detections& detections) {
     if (frame.time + 1e-9 < next_frame_) {
       return;
     }
     next_frame_ += 1.0 / kFramesPerSecond;
-    cv::Mat picture = frame.image.clone();
-    vision::draw_detections(picture, detections, vision::Calibration::of(camera_));
+    cv::Mat picture = frame.image;
+    if (draw_) {
+      picture = frame.image.clone();
+      vision::draw_detections(picture, detections, vision::Calibration::of(camera_));
+    }
     if (!writer_.isOpened()) {
       writer_.open(path_, cv::VideoWriter::fourcc('m', 'p', '4', 'v'), kFramesPerSecond, picture.size());
       if (!writer_.isOpened()) {
@@ -111,6 +116,7 @@ class CameraRecorder {
   static constexpr double kFramesPerSecond = 25.0;
   std::string path_;
   vision::PinholeCamera camera_;
+  bool draw_;
   cv::VideoWriter writer_;
   double next_frame_ = 0.0;
 };
@@ -135,12 +141,16 @@ int run_simulate(const SimulateArguments& args) {
   }
   options.camera.tilt = args.camera_tilt * std::numbers::pi / 180.0;
   options.camera.noise = vision::CameraNoise::scaled(args.camera_noise);
+  if (args.draw_detections && args.camera_video.empty()) {
+    throw std::invalid_argument("--draw-detections needs --camera-video");
+  }
   if (!args.camera_video.empty() && options.perception != behavior::PerceptionKind::vision) {
     throw std::invalid_argument("--camera-video needs --perception vision");
   }
   std::unique_ptr<CameraRecorder> camera_video;
   if (!args.camera_video.empty()) {
-    camera_video = std::make_unique<CameraRecorder>(args.camera_video, behavior::framing_camera(loaded, options.camera));
+    camera_video = std::make_unique<CameraRecorder>(args.camera_video, behavior::framing_camera(loaded, options.camera),
+                                                    args.draw_detections);
     options.frame_observer = [&](const vision::Frame& frame, const vision::Detections& detections) {
       camera_video->observe(frame, detections);
     };
@@ -215,7 +225,10 @@ void add_simulate_command(CLI::App& app, int& status) {
                       "With vision: image noise, 0 (clean) to 1 (moderate) and beyond")
       ->capture_default_str();
   command->add_option("--camera-video", args->camera_video,
-                      "With vision: record the camera's frames, detections drawn, as an MP4 (25 frames per second)");
+                      "With vision: record the camera's frames as an MP4 (25 frames per simulated second), which "
+                      "terraclean detect --camera can read back");
+  command->add_flag("--draw-detections", args->draw_detections,
+                    "Draw what the detector found onto the --camera-video frames");
   command->add_flag("--realtime", args->realtime, "Run no faster than real time");
   command->add_flag("-q,--quiet", args->quiet, "Print nothing but errors");
   command->callback([args, &status] { status = run_reporting_errors([&] { return run_simulate(*args); }); });
