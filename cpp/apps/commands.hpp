@@ -14,5 +14,7 @@ void add_render_command(CLI::App& app, int& status);
 void add_examples_command(CLI::App& app, int& status);
 void add_detect_command(CLI::App& app, int& status);
 void add_calibrate_command(CLI::App& app, int& status);
+void add_robot_sim_command(CLI::App& app, int& status);
+void add_control_command(CLI::App& app, int& status);
 
 }  // namespace terraclean::apps

@@ -22,6 +22,8 @@ int main(int argc, char** argv) {
   add_examples_command(app, status);
   add_detect_command(app, status);
   add_calibrate_command(app, status);
+  add_robot_sim_command(app, status);
+  add_control_command(app, status);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {
