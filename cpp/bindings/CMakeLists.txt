@@ -12,8 +12,9 @@ pybind11_add_module(_core
   bind_behavior.cpp
   bind_env.cpp
   bind_vector_env.cpp
-  bind_vision.cpp)
-target_link_libraries(_core PRIVATE terraclean::scenario terraclean::planning terraclean::behavior terraclean::env terraclean::render terraclean::vision opencv_imgcodecs opencv_imgproc)
+  bind_vision.cpp
+  bind_link.cpp)
+target_link_libraries(_core PRIVATE terraclean::scenario terraclean::planning terraclean::behavior terraclean::env terraclean::render terraclean::vision terraclean::link opencv_imgcodecs opencv_imgproc)
 target_compile_definitions(_core PRIVATE TERRACLEAN_VERSION="${PROJECT_VERSION}")
 terraclean_target_defaults(_core)
 install(TARGETS _core LIBRARY DESTINATION terraclean)
