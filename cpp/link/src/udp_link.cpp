@@ -43,6 +43,28 @@ void resolve(const std::string& host, std::uint16_t port, bool passive, AddressL
   }
 }
 
+/// The first of `addresses` that a UDP socket can be opened on and `attach`
+/// (connect or bind) accepts, with that address. Throws LinkError naming
+/// `url`, `what` the attaching is, and the system's last reason.
+template <typename Attach>
+std::pair<FileDescriptor, const addrinfo*> open_first(const AddressList& addresses, Attach attach,
+                                                      const std::string& url, const char* what) {
+  std::string last_error = "no address";
+  for (const addrinfo* address = addresses.first; address != nullptr; address = address->ai_next) {
+    FileDescriptor fd(::socket(address->ai_family, address->ai_socktype | SOCK_CLOEXEC, address->ai_protocol));
+    if (!fd.valid()) {
+      last_error = std::strerror(errno);
+      continue;
+    }
+    if (attach(fd.get(), address->ai_addr, address->ai_addrlen) != 0) {
+      last_error = std::strerror(errno);
+      continue;
+    }
+    return {std::move(fd), address};
+  }
+  throw LinkError(url + ": cannot " + what + ": " + last_error);
+}
+
 }  // namespace
 
 UdpLink::UdpLink(FileDescriptor socket, bool listening, std::string url)
@@ -52,43 +74,19 @@ std::unique_ptr<UdpLink> UdpLink::connect(const std::string& host, std::uint16_t
   const std::string url = "udp://" + host_port(host, port);
   AddressList addresses;
   resolve(host, port, false, addresses, url);
-  std::string last_error = "no address";
-  for (addrinfo* address = addresses.first; address != nullptr; address = address->ai_next) {
-    FileDescriptor fd(::socket(address->ai_family, address->ai_socktype | SOCK_CLOEXEC, address->ai_protocol));
-    if (!fd.valid()) {
-      last_error = std::strerror(errno);
-      continue;
-    }
-    if (::connect(fd.get(), address->ai_addr, address->ai_addrlen) != 0) {
-      last_error = std::strerror(errno);
-      continue;
-    }
-    std::unique_ptr<UdpLink> link(new UdpLink(std::move(fd), false, url));
-    std::memcpy(&link->peer_, address->ai_addr, address->ai_addrlen);
-    link->peer_length_ = address->ai_addrlen;
-    return link;
-  }
-  throw LinkError(url + ": cannot connect: " + last_error);
+  auto [fd, address] = open_first(addresses, ::connect, url, "connect");
+  std::unique_ptr<UdpLink> link(new UdpLink(std::move(fd), false, url));
+  std::memcpy(&link->peer_, address->ai_addr, address->ai_addrlen);
+  link->peer_length_ = address->ai_addrlen;
+  return link;
 }
 
 std::unique_ptr<UdpLink> UdpLink::listen(const std::string& host, std::uint16_t port) {
   const std::string url = "udp-listen://" + host_port(host, port);
   AddressList addresses;
   resolve(host, port, true, addresses, url);
-  std::string last_error = "no address";
-  for (addrinfo* address = addresses.first; address != nullptr; address = address->ai_next) {
-    FileDescriptor fd(::socket(address->ai_family, address->ai_socktype | SOCK_CLOEXEC, address->ai_protocol));
-    if (!fd.valid()) {
-      last_error = std::strerror(errno);
-      continue;
-    }
-    if (::bind(fd.get(), address->ai_addr, address->ai_addrlen) != 0) {
-      last_error = std::strerror(errno);
-      continue;
-    }
-    return std::unique_ptr<UdpLink>(new UdpLink(std::move(fd), true, url));
-  }
-  throw LinkError(url + ": cannot bind: " + last_error);
+  auto [fd, address] = open_first(addresses, ::bind, url, "bind");
+  return std::unique_ptr<UdpLink>(new UdpLink(std::move(fd), true, url));
 }
 
 void UdpLink::send(std::span<const std::uint8_t> bytes) {
