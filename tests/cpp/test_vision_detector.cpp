@@ -23,17 +23,8 @@ using testing::heading_error;
 using testing::largest;
 using testing::median;
 
-scenario::Scenario kegelring() {
-  return scenario::load_scenario(std::string(TERRACLEAN_EXAMPLES_DIR) + "/kegelring.json");
-}
-
-DetectorConfig config_for(const scenario::Scenario& scene) {
-  DetectorConfig config;
-  config.marker_size = scene.robot.marker_size;
-  config.robot_footprint = scene.robot.footprint;
-  config.line_width = scene.line_width;
-  return config;
-}
+using testing::config_for;
+using testing::kegelring;
 
 /// A square territory of side 0.8 m with cans and boxes.
 scenario::Scenario square_scene() {

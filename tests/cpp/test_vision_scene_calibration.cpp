@@ -20,9 +20,8 @@ using testing::heading_error;
 using testing::largest;
 using testing::median;
 
-scenario::Scenario kegelring() {
-  return scenario::load_scenario(std::string(TERRACLEAN_EXAMPLES_DIR) + "/kegelring.json");
-}
+using testing::config_for;
+using testing::kegelring;
 
 /// Four markers outside the ring, left and right of it.
 std::vector<FloorMarker> floor_markers() {
@@ -61,9 +60,7 @@ TEST(VisionSceneCalibration, FloorMarkersCalibrateATiltedDistortedCamera) {
   EXPECT_LT(error, 0.002);
 
   // The detector's bounds hold through this calibration, over three noise seeds.
-  DetectorConfig config;
-  config.marker_size = ring.robot.marker_size;
-  config.robot_footprint = ring.robot.footprint;
+  const DetectorConfig config = config_for(ring);
   std::vector<double> centres;
   std::vector<double> radii;
   std::vector<double> positions;

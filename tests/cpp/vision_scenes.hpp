@@ -9,8 +9,10 @@
 #include <opencv2/aruco.hpp>
 #include <opencv2/imgproc.hpp>
 #include <optional>
+#include <string>
 #include <vector>
 
+#include "terraclean/scenario/json.hpp"
 #include "terraclean/scenario/scenario.hpp"
 #include "terraclean/vision/camera.hpp"
 #include "terraclean/vision/detector.hpp"
@@ -20,6 +22,20 @@ namespace terraclean::testing {
 using geometry::Vec2;
 
 inline double degrees(double d) { return d * std::numbers::pi / 180.0; }
+
+/// The Kegelring example, from its file.
+inline scenario::Scenario kegelring() {
+  return scenario::load_scenario(std::string(TERRACLEAN_EXAMPLES_DIR) + "/kegelring.json");
+}
+
+/// The detector's settings for a scene's robot and line.
+inline vision::DetectorConfig config_for(const scenario::Scenario& scene) {
+  vision::DetectorConfig config;
+  config.marker_size = scene.robot.marker_size;
+  config.robot_footprint = scene.robot.footprint;
+  config.line_width = scene.line_width;
+  return config;
+}
 
 /// The camera of the accuracy bounds: 2 m away, 1.2 m across the image height.
 inline vision::PinholeCamera straight_camera() { return vision::PinholeCamera::overhead(vision::OverheadView{}); }
