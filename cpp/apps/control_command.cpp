@@ -251,9 +251,17 @@ int run_control(const ControlArguments& args) {
                     {{"index", frame.index}, {"frame_time", frame.time}, {"detections", vision::detections_to_json(seen)}});
         });
 
-    if (!driver.wait_for_robot(std::chrono::milliseconds(std::lround(args.robot_timeout * 1000.0)))) {
-      return finish(kTaskFailed, "link_lost",
-                    "no telemetry from " + args.robot + " within " + std::to_string(args.robot_timeout) + " s", nullptr);
+    // Wait for the robot's first telemetry in short slices, so that Ctrl-C
+    // is heard at once.
+    const Clock::time_point hello_deadline =
+        Clock::now() + std::chrono::milliseconds(std::lround(args.robot_timeout * 1000.0));
+    while (!driver.wait_for_robot(std::chrono::milliseconds(100))) {
+      if (stop_requested()) return finish(kTaskFailed, "interrupted", "stopped by a signal", nullptr);
+      if (Clock::now() >= hello_deadline) {
+        return finish(kTaskFailed, "link_lost",
+                      "no telemetry from " + args.robot + " within " + std::to_string(args.robot_timeout) + " s",
+                      nullptr);
+      }
     }
     say("robot " + args.robot + " answers");
 
@@ -293,6 +301,30 @@ int run_control(const ControlArguments& args) {
       if (driver.link_lost()) {
         return finish(kTaskFailed, "link_lost",
                       "no telemetry for " + std::to_string(driver.since_telemetry()) + " s", &executive.result());
+      }
+      // A camera that is late by a few periods: hold the robot still, and
+      // keep the link and its telemetry going, until a frame comes or the
+      // camera timeout passes.
+      const Clock::time_point waiting_since = Clock::now();
+      const auto period = std::chrono::duration_cast<std::chrono::milliseconds>(
+          std::chrono::duration<double>(driver_config.period));
+      if (!camera->wait_for_frame(3 * period)) {
+        while (!camera->wait_for_frame(std::chrono::milliseconds(1))) {
+          if (stop_requested()) {
+            return finish(kTaskFailed, "interrupted", "stopped by a signal", &executive.result());
+          }
+          if (Clock::now() - waiting_since >= std::chrono::duration<double>(args.camera_timeout)) {
+            return finish(kTaskFailed, "camera_lost", "no frame from " + args.camera + " for " +
+                                                          std::to_string(args.camera_timeout) + " s",
+                          &executive.result());
+          }
+          driver.drive({0.0, 0.0});
+          if (driver.link_lost()) {
+            return finish(kTaskFailed, "link_lost",
+                          "no telemetry for " + std::to_string(driver.since_telemetry()) + " s",
+                          &executive.result());
+          }
+        }
       }
       view = perception.observe();
       if (perception.camera_lost()) {

@@ -64,6 +64,14 @@ FrameGrabber::~FrameGrabber() {
   }
 }
 
+bool FrameGrabber::wait_for_frame(std::chrono::milliseconds timeout) {
+  if (lost_) {
+    return true;
+  }
+  std::unique_lock<std::mutex> lock(shared_->mutex);
+  return shared_->changed.wait_for(lock, timeout, [&] { return shared_->latest.has_value() || shared_->ended; });
+}
+
 std::optional<vision::Frame> FrameGrabber::next() {
   if (lost_) {
     return std::nullopt;

@@ -34,6 +34,11 @@ class FrameGrabber final : public vision::FrameSource {
   /// is the source's.
   std::optional<vision::Frame> next() override;
 
+  /// Waits up to `timeout` [ms] for a frame not handed out yet. True if
+  /// next() will now return at once: with a frame, or nullopt because the
+  /// source ended.
+  bool wait_for_frame(std::chrono::milliseconds timeout);
+
   /// Frames the source delivered that were replaced before anyone took them.
   std::uint64_t skipped() const;
 
