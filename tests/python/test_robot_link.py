@@ -14,6 +14,7 @@ import random
 import selectors
 import signal
 import socket
+import struct
 import subprocess
 import threading
 import time
@@ -23,6 +24,7 @@ from pathlib import Path
 import pytest
 
 import terraclean
+import terraclean.vision
 
 TICK = 1.0 / 60.0          # robot-sim's physics step and firmware tick [s]
 WATCHDOG = 0.2             # the firmware's default watchdog timeout [s]
@@ -351,3 +353,382 @@ def test_sequence_loss_counter_matches_the_drops_exactly(cli: str, tmp_path: Pat
     assert counters["frames_ok"] == 1500 - dropped
     assert counters["sequence_lost"] == proxy.to_robot.lost_before_last_clean()
     assert counters["sequence_lost"] >= dropped - 2   # only drops after the last delivered frame go unseen
+
+
+# --- How control ends: Ctrl-C, link loss, camera loss -------------------------------------------
+
+START_BYTE = 0xD5
+WHEEL_SPEED_ID, STOP_ID, TELEMETRY_ID, ACK_ID = 1, 2, 16, 17    # docs/protocol.md, "Messages"
+WATCHDOG_BIT, STOP_HOLDS_BIT = 1 << 0, 1 << 1
+MAX_SPEED, MAX_ACCELERATION = 0.35, 1.5      # the Kegelring robot's limits [m/s], [m/s^2]
+
+
+@dataclass
+class Passed:
+    """One datagram the proxy saw: when (CLOCK_MONOTONIC s), which way, and whether it went through."""
+
+    mono: float
+    to_robot: bool
+    data: bytes
+    delivered: bool
+
+    @property
+    def message_id(self) -> int:
+        assert self.data[0] == START_BYTE and len(self.data) >= 10, self.data.hex()
+        return self.data[6]
+
+    @property
+    def payload(self) -> bytes:
+        return self.data[7:7 + self.data[1]]
+
+    def telemetry(self) -> dict:
+        (time_ms, _, _, _, _, _, left, right, _, status, _, _) = struct.unpack("<IiifffffHHHB", self.payload)
+        return {"time_ms": time_ms, "left_speed": left, "right_speed": right, "status": status}
+
+
+class SnoopingProxy(UdpProxy):
+    """A clean link that notes every datagram in both directions, and that can be cut:
+    from cut() on it forwards nothing either way (the radio out of range)."""
+
+    def __init__(self, robot_port: int) -> None:
+        self.passed: list[Passed] = []
+        self.cut_at: float | None = None
+        super().__init__(robot_port, drop=0.0, corrupt=0.0, seed=0)
+
+    def cut(self) -> None:
+        self.cut_at = time.monotonic()
+
+    def _mangle(self, data: bytes, direction: Direction) -> bytes | None:
+        delivered = self.cut_at is None
+        self.passed.append(Passed(time.monotonic(), direction is self.to_robot, data, delivered))
+        if not delivered:
+            direction.dropped.append(direction.sent)
+            direction.sent += 1
+            return None
+        return super()._mangle(data, direction)
+
+    def seen(self, message_id: int, to_robot: bool) -> list[Passed]:
+        return [p for p in list(self.passed) if p.to_robot == to_robot and p.message_id == message_id]
+
+
+def start_control(cli: str, robot_sim: RobotSim, robot_port: int, log_path: Path, *extra: str,
+                  camera: str | None = None) -> subprocess.Popen:
+    """`terraclean control` on robot-sim's camera (or `camera`), driving the robot at `robot_port`."""
+    return subprocess.Popen(
+        [cli, "control", "--camera", camera or robot_sim.camera_url, "--calib", str(robot_sim.calibration),
+         "--robot", f"udp://127.0.0.1:{robot_port}", "--scenario", "kegelring", "--log", str(log_path), *extra],
+        stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+
+
+def wait_until_driving(control: subprocess.Popen, log_path: Path, commands: int = 60, timeout: float = 40.0) -> None:
+    """Returns once control has sent `commands` non-zero wheel speeds (60: two seconds of driving)."""
+    deadline = time.monotonic() + timeout
+    moving = 0
+    while time.monotonic() < deadline and moving < commands and control.poll() is None:
+        time.sleep(0.1)
+        if log_path.exists():
+            moving = sum(1 for line in log_path.read_text().splitlines()
+                         if '"type":"command"' in line and '"left":0.0,' not in line)
+    if moving < commands:
+        if control.poll() is None:
+            control.kill()
+        out, err = control.communicate(timeout=30)
+        pytest.fail(f"control did not start driving (exit {control.returncode}):\n{out}{err}")
+
+
+def assert_ended(log: list[dict], outcome: str) -> dict:
+    """The log ends with one `end` line, of `outcome`, after every frame and command; returns it."""
+    assert log[0]["type"] == "start"
+    end = log[-1]
+    assert end["type"] == "end", end
+    assert [line["type"] for line in log].count("end") == 1
+    assert end["outcome"] == outcome, end
+    assert all(line["mono"] <= end["mono"] for line in log)
+    assert end["link"]["stops_sent"] >= 1
+    return end
+
+
+@pytest.mark.parametrize("signal_number", [signal.SIGINT, signal.SIGTERM], ids=["SIGINT", "SIGTERM"])
+def test_ctrl_c_stops_control_and_the_robot_with_stop(cli: str, tmp_path: Path, signal_number: int) -> None:
+    robot_sim = RobotSim(cli, tmp_path)
+    proxy = SnoopingProxy(robot_sim.port)
+    log_path = tmp_path / "run.jsonl"
+    control = start_control(cli, robot_sim, proxy.port, log_path)
+    try:
+        wait_until_driving(control, log_path)
+        interrupted_at = time.monotonic()
+        control.send_signal(signal_number)
+        out, err = control.communicate(timeout=20)
+        time.sleep(1.0)   # longer than the watchdog: it would have fired by now, had the STOP not come
+    finally:
+        if control.poll() is None:
+            control.kill()
+            control.communicate(timeout=10)
+        proxy.close()
+        report = robot_sim.stop()
+    assert control.returncode == 1, out + err
+    assert "interrupted" in err, err
+
+    log = read_log(log_path)
+    end = assert_ended(log, "interrupted")
+    assert end["reason"] == "stopped by a signal"
+    assert end["stop_acknowledged"], end
+    commands = [line for line in log if line["type"] == "command"]
+    assert commands[-1]["mono"] <= end["mono"]
+    assert end["mono"] >= interrupted_at
+
+    # On the wire: every STOP control counted went to the robot after its last WHEEL_SPEED, and was answered.
+    stops = proxy.seen(STOP_ID, to_robot=True)
+    assert len(stops) == end["link"]["stops_sent"]
+    wheel_speeds = proxy.seen(WHEEL_SPEED_ID, to_robot=True)
+    assert wheel_speeds[-1].mono < stops[0].mono
+    assert interrupted_at <= stops[0].mono <= end["mono"]
+    acks = [p for p in proxy.seen(ACK_ID, to_robot=False) if p.payload[0] == STOP_ID]
+    assert acks and acks[0].mono >= stops[0].mono
+
+    # The robot's telemetry after the STOP: the STOP holds, the wheels ramp to zero at the acceleration
+    # limit and stay there; the watchdog never fires.
+    after = [p.telemetry() for p in proxy.seen(TELEMETRY_ID, to_robot=False) if p.mono > stops[0].mono]
+    assert len(after) >= 10, "robot-sim kept sending telemetry for a second"   # every 50 ms
+    holding = [t for t in after if t["status"] & STOP_HOLDS_BIT]
+    assert holding, after[:5]
+    assert not any(t["status"] & WATCHDOG_BIT for t in after), after
+    zero = [t for t in holding if t["left_speed"] == 0.0 and t["right_speed"] == 0.0]
+    assert zero, holding
+    ramp = (zero[0]["time_ms"] - holding[0]["time_ms"]) / 1000.0
+    assert ramp <= MAX_SPEED / MAX_ACCELERATION + 0.05 + 2 * TICK   # plus one telemetry period
+    assert all(t["left_speed"] == 0.0 and t["right_speed"] == 0.0 for t in after if t["time_ms"] >= zero[0]["time_ms"])
+
+    # And robot-sim's report: the STOPs arrived, every WHEEL_SPEED too, no watchdog stop.
+    assert report["commands"]["stop"] == len(stops)
+    assert report["commands"]["wheel_speed"] == len(commands)
+    assert report["watchdog"]["stops"] == []
+    assert report["link"]["counters"]["rejected"] == 0
+
+
+def test_link_loss_stops_control_within_the_link_timeout(cli: str, tmp_path: Path) -> None:
+    link_timeout = 0.5
+    robot_sim = RobotSim(cli, tmp_path)
+    proxy = SnoopingProxy(robot_sim.port)
+    log_path = tmp_path / "run.jsonl"
+    control = start_control(cli, robot_sim, proxy.port, log_path, "--link-timeout", str(link_timeout))
+    try:
+        wait_until_driving(control, log_path)
+        proxy.cut()
+        out, err = control.communicate(timeout=20)
+        exited_at = time.monotonic()
+        time.sleep(0.5)
+    finally:
+        if control.poll() is None:
+            control.kill()
+            control.communicate(timeout=10)
+        proxy.close()
+        report = robot_sim.stop()
+    assert control.returncode == 1, out + err
+    assert "link_lost" in err and "no telemetry for" in err, err
+    assert proxy.cut_at is not None
+
+    log = read_log(log_path)
+    end = assert_ended(log, "link_lost")
+    assert not end["stop_acknowledged"]          # nothing comes back...
+    assert end["link"]["stops_sent"] == 5        # ...so it tried five times (docs/robot.md)
+    # Not before the link timeout had passed since the last telemetry it could have received...
+    telemetry = [p for p in proxy.seen(TELEMETRY_ID, to_robot=False) if p.delivered]
+    last_heard = telemetry[-1].mono
+    assert last_heard <= proxy.cut_at
+    silent_for = float(end["reason"].removeprefix("no telemetry for ").removesuffix(" s"))
+    assert link_timeout <= silent_for <= link_timeout + 1.5, end["reason"]
+    first_stop = proxy.seen(STOP_ID, to_robot=True)[0]
+    assert first_stop.mono - last_heard >= link_timeout
+    # ...and not much after: the link timeout, a control period, the five unanswered STOPs (50 ms each)
+    # and a generous margin for a loaded machine.
+    assert first_stop.mono - proxy.cut_at <= link_timeout + 1.5
+    assert exited_at - proxy.cut_at <= link_timeout + 0.25 + 3.0
+
+    # The STOPs never reached the robot; its watchdog stopped it once the last command timed out.
+    assert report["commands"]["stop"] == 0
+    assert len(proxy.seen(STOP_ID, to_robot=True)) == 5
+    assert not any(p.delivered for p in proxy.seen(STOP_ID, to_robot=True))
+    stops = report["watchdog"]["stops"]
+    assert len(stops) == 1, stops
+    assert stops[0]["last_command"] == report["commands"]["last_command"]
+    assert WATCHDOG - 1e-6 <= stops[0]["delay"] <= WATCHDOG + TICK + 1e-6
+
+
+def short_camera_video(cli: str, work: Path) -> tuple[Path, Path]:
+    """A few seconds of the synthetic camera's frames, recorded by `simulate --perception vision`,
+    and that camera's calibration."""
+    scenario = terraclean.Scenario.load("kegelring").to_dict()
+    scenario["time_limit"] = 3
+    terraclean.Scenario.from_dict(scenario).save(str(work / "short.json"))
+    video = work / "cam.mp4"
+    simulate = subprocess.run([cli, "simulate", str(work / "short.json"), "--perception", "vision",
+                               "--camera-video", str(video), "-q"], capture_output=True, text=True, timeout=60)
+    assert video.exists() and video.stat().st_size > 0, simulate.stdout + simulate.stderr
+    calibration = work / "video-cam.json"
+    terraclean.vision.Camera.framing(terraclean.Scenario.load("kegelring")).calibration().save(str(calibration))
+    return video, calibration
+
+
+def test_camera_end_stops_control_and_the_robot(cli: str, tmp_path: Path) -> None:
+    # A file is read as fast as it decodes, so this camera ends within a second or so: while control
+    # waits for the robot's marker, or soon after it started driving; either way it must stop.
+    video, calibration = short_camera_video(cli, tmp_path)
+    robot_sim = RobotSim(cli, tmp_path, camera=False)
+    log_path = tmp_path / "run.jsonl"
+    try:
+        control = subprocess.run(
+            [cli, "control", "--camera", str(video), "--calib", str(calibration),
+             "--robot", f"udp://127.0.0.1:{robot_sim.port}", "--scenario", "kegelring", "--log", str(log_path),
+             # The video's robot is not robot-sim's, and may be seen and lost again: only the camera's end counts.
+             "--lost-frames", "100000"],
+            capture_output=True, text=True, timeout=30)
+        time.sleep(0.5)
+    finally:
+        report = robot_sim.stop()
+    assert control.returncode == 1, control.stdout + control.stderr
+    assert "camera_lost" in control.stderr and str(video) in control.stderr, control.stderr
+
+    log = read_log(log_path)
+    end = assert_ended(log, "camera_lost")
+    assert end["stop_acknowledged"], end
+    frames = [line for line in log if line["type"] == "frame"]
+    assert frames, "control saw none of the video's frames"
+    assert report["commands"]["stop"] == end["link"]["stops_sent"]
+    assert report["commands"]["wheel_speed"] == sum(1 for line in log if line["type"] == "command")
+    assert report["watchdog"]["stops"] == []
+
+
+class CameraRelay:
+    """An HTTP relay in front of robot-sim's camera stream that can freeze: from freeze() on it
+    passes nothing more to the client (the connection stays open, as a hung network camera's does)
+    while it still drains robot-sim's side."""
+
+    def __init__(self, camera_port: int) -> None:
+        self.camera_port = camera_port
+        self.listener = socket.create_server(("127.0.0.1", 0))
+        self.listener.settimeout(0.1)
+        self.port = self.listener.getsockname()[1]
+        self.frozen_at: float | None = None
+        self.connections = 0
+        self.running = True
+        self.threads: list[threading.Thread] = []
+        self.acceptor = threading.Thread(target=self._accept, daemon=True)
+        self.acceptor.start()
+
+    @property
+    def url(self) -> str:
+        return f"http://127.0.0.1:{self.port}/stream.mjpg"
+
+    def freeze(self) -> None:
+        self.frozen_at = time.monotonic()
+
+    def _accept(self) -> None:
+        while self.running:
+            try:
+                client, _ = self.listener.accept()
+            except TimeoutError:
+                continue
+            except OSError:
+                return
+            self.connections += 1
+            thread = threading.Thread(target=self._pump, args=(client,), daemon=True)
+            thread.start()
+            self.threads.append(thread)
+
+    def _pump(self, client: socket.socket) -> None:
+        with client, socket.create_connection(("127.0.0.1", self.camera_port)) as camera:
+            selector = selectors.DefaultSelector()
+            selector.register(client, selectors.EVENT_READ)
+            selector.register(camera, selectors.EVENT_READ)
+            while self.running:
+                for key, _ in selector.select(timeout=0.05):
+                    try:
+                        data = key.fileobj.recv(65536)
+                    except OSError:
+                        return
+                    if not data:
+                        return
+                    try:
+                        if key.fileobj is client:
+                            camera.sendall(data)
+                        elif self.frozen_at is None:
+                            client.sendall(data)
+                    except OSError:
+                        return
+
+    def close(self) -> None:
+        self.running = False
+        self.acceptor.join(timeout=5)
+        for thread in self.threads:
+            thread.join(timeout=5)
+        self.listener.close()
+
+
+def test_camera_freeze_stops_control_and_the_robot(cli: str, tmp_path: Path) -> None:
+    camera_timeout = 0.5
+    robot_sim = RobotSim(cli, tmp_path)
+    relay = CameraRelay(robot_sim.camera_port)
+    log_path = tmp_path / "run.jsonl"
+    control = start_control(cli, robot_sim, robot_sim.port, log_path, "--camera-timeout", str(camera_timeout),
+                            camera=relay.url)
+    try:
+        wait_until_driving(control, log_path)
+        relay.freeze()
+        out, err = control.communicate(timeout=20)
+        exited_at = time.monotonic()
+        time.sleep(0.5)
+    finally:
+        if control.poll() is None:
+            control.kill()
+            control.communicate(timeout=10)
+        relay.close()
+        report = robot_sim.stop()
+    assert relay.frozen_at is not None
+    assert control.returncode == 1, out + err
+    assert "camera_lost" in err and relay.url in err, err
+
+    log = read_log(log_path)
+    end = assert_ended(log, "camera_lost")
+    assert end["stop_acknowledged"], end
+    frames = [line for line in log if line["type"] == "frame"]
+    last_frame = frames[-1]["mono"]
+    # It waited the camera timeout for a frame, no longer than that and a margin, and stopped.
+    assert end["mono"] - last_frame >= camera_timeout
+    assert end["mono"] - relay.frozen_at <= camera_timeout + 2.0
+    assert exited_at - relay.frozen_at <= camera_timeout + 1.0 + 4.0   # + the grabber's 1 s for a stuck read
+    assert report["commands"]["stop"] == end["link"]["stops_sent"]
+    assert report["commands"]["wheel_speed"] == sum(1 for line in log if line["type"] == "command")
+    # Once the camera was late by three periods, control held the robot still with zero commands every
+    # period, so the link stayed fed and the watchdog never fired; the STOP came at the camera timeout.
+    commands = [line for line in log if line["type"] == "command"]
+    held = [c for c in commands if c["mono"] > last_frame + 4 / 30]
+    assert len(held) >= 5, held
+    assert all(c["left"] == 0 and c["right"] == 0 for c in held), held
+    assert report["watchdog"]["stops"] == []
+
+
+def test_ctrl_c_while_waiting_for_the_robot_stops_control_at_once(cli: str, tmp_path: Path) -> None:
+    robot_sim = RobotSim(cli, tmp_path)
+    silent = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)   # a robot that never answers
+    silent.bind(("127.0.0.1", 0))
+    log_path = tmp_path / "run.jsonl"
+    control = start_control(cli, robot_sim, silent.getsockname()[1], log_path, "--robot-timeout", "8")
+    try:
+        assert control.stdout is not None
+        assert "camera" in control.stdout.readline()      # the camera is open: it waits for the robot now
+        time.sleep(0.5)
+        interrupted_at = time.monotonic()
+        control.send_signal(signal.SIGINT)
+        out, err = control.communicate(timeout=30)
+        took = time.monotonic() - interrupted_at
+    finally:
+        if control.poll() is None:
+            control.kill()
+            control.communicate(timeout=10)
+        silent.close()
+        robot_sim.stop()
+    assert control.returncode == 1, out + err
+    end = assert_ended(read_log(log_path), "interrupted")
+    assert end["reason"] == "stopped by a signal"
+    assert took < 3.0, f"control took {took:.1f} s to stop after SIGINT"
