@@ -62,6 +62,7 @@ struct ControlArguments {
   double camera_timeout = 1.0;   // [s]
   double robot_timeout = 5.0;    // [s] for the first telemetry, and the first sighting of the marker
   int lost_frames = 3;
+  double marker_height = 0.0;    // [m]
   bool quiet = false;
 };
 
@@ -157,6 +158,9 @@ void validate(const ControlArguments& args) {
   if (args.lost_frames < 1) {
     throw std::invalid_argument("--lost-frames must be >= 1, got " + std::to_string(args.lost_frames));
   }
+  if (!(args.marker_height >= 0.0 && args.marker_height < 1.0)) {
+    throw std::invalid_argument("--marker-height must be within [0, 1) m, got " + std::to_string(args.marker_height));
+  }
   try {
     link::parse_link_url(args.robot);
   } catch (const link::LinkError& error) {
@@ -169,6 +173,9 @@ int run_control(const ControlArguments& args) {
   const Clock::time_point began = Clock::now();
   const scenario::Scenario loaded = scenario::load_scenario(args.scenario);
   vision::Calibration calibration = vision::load_calibration(args.calibration);
+  if (args.marker_height > 0.0 && !calibration.camera_position()) {
+    throw std::invalid_argument(args.calibration + ": --marker-height needs a calibration with a camera_matrix");
+  }
   link::ConnectionConfig connection_config;
   if (!args.key.empty()) {
     try {
@@ -249,7 +256,8 @@ int run_control(const ControlArguments& args) {
         loaded, *camera, std::move(calibration), [&](const vision::Frame& frame, const vision::Detections& seen) {
           log.write("frame", Clock::now(),
                     {{"index", frame.index}, {"frame_time", frame.time}, {"detections", vision::detections_to_json(seen)}});
-        });
+        },
+        args.marker_height);
 
     // Wait for the robot's first telemetry in short slices, so that Ctrl-C
     // is heard at once.
@@ -364,6 +372,9 @@ void add_control_command(CLI::App& app, int& status) {
       ->capture_default_str();
   command->add_option("--robot-timeout", args->robot_timeout,
                       "Wait this long for the robot's first telemetry, and again for its marker [s]")
+      ->capture_default_str();
+  command->add_option("--marker-height", args->marker_height,
+                      "How far above the floor the robot's marker is [m] (needs a calibration with a camera_matrix)")
       ->capture_default_str();
   command->add_option("--lost-frames", args->lost_frames, "Stop when the marker is lost for this many frames")
       ->capture_default_str();

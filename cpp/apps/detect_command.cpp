@@ -37,6 +37,7 @@ struct DetectArguments {
   std::string output;
   std::string overlay;
   std::size_t frames = 0;  // 0: until the stream ends
+  double marker_height = 0.0;  // [m]
   bool quiet = false;
 };
 
@@ -79,7 +80,11 @@ int run_detect(const DetectArguments& args) {
   const scenario::Scenario seen_scenario =
       args.scenario.empty() ? scenario::Scenario{} : scenario::load_scenario(args.scenario);
   const scenario::Robot& robot = seen_scenario.robot;
-  vision::Detector detector(calibration, behavior::detector_config(robot, seen_scenario.line_width));
+  if (!(args.marker_height >= 0.0 && args.marker_height < 1.0)) {
+    throw std::invalid_argument("--marker-height must be within [0, 1) m, got " + std::to_string(args.marker_height));
+  }
+  vision::Detector detector(calibration,
+                            behavior::detector_config(robot, seen_scenario.line_width, args.marker_height));
   vision::Tracker tracker(behavior::tracker_config(robot));
 
   if (!args.image.empty()) {
@@ -143,6 +148,8 @@ void add_detect_command(CLI::App& app, int& status) {
   command->add_flag("--json", args->json, "Print terraclean-detections JSON (one object per line with --camera)");
   command->add_option("-o,--output", args->output, "Write the result to this file instead");
   command->add_option("--overlay", args->overlay, "Draw the detections onto the image and write it as this PNG");
+  command->add_option("--marker-height", args->marker_height,
+                      "How far above the floor the robot's marker is [m] (needs a calibration with a camera_matrix)");
   command->add_option("--frames", args->frames, "With --camera, stop after this many frames (0: at the end)");
   command->add_flag("-q,--quiet", args->quiet, "Print nothing but errors (and JSON, if asked)");
   command->callback([args, &status] { status = run_reporting_errors([&] { return run_detect(*args); }); });

@@ -147,8 +147,11 @@ void bind_vision(py::module_& m) {
   m.def(
       "detect",
       [](const py::array_t<std::uint8_t, py::array::c_style | py::array::forcecast>& rgb, const Calibration& calibration,
-         const std::optional<scenario::Scenario>& s) {
+         const std::optional<scenario::Scenario>& s, double marker_height) {
         const cv::Mat bgr = bgr_of(rgb);
+        if (!(marker_height >= 0.0 && marker_height < 1.0)) {
+          throw py::value_error("marker_height must be within [0, 1) m, got " + std::to_string(marker_height));
+        }
         if (bgr.cols != calibration.image().width || bgr.rows != calibration.image().height) {
           throw py::value_error("image is " + std::to_string(bgr.cols) + "x" + std::to_string(bgr.rows) +
                                 " but the calibration is for " + std::to_string(calibration.image().width) + "x" +
@@ -157,15 +160,16 @@ void bind_vision(py::module_& m) {
         const scenario::Scenario seen = s ? *s : scenario::Scenario{};
         const scenario::Robot& robot = seen.robot;
         const auto json = without_gil([&] {
-          vision::Detector detector(calibration, behavior::detector_config(robot, seen.line_width));
+          vision::Detector detector(calibration, behavior::detector_config(robot, seen.line_width, marker_height));
           vision::Tracker tracker(behavior::tracker_config(robot));
           return vision::detections_to_json(tracker.update(detector.detect(bgr)));
         });
         return to_python(json);
       },
-      "image"_a, "calibration"_a, py::kw_only(), "scenario"_a = py::none(),
+      "image"_a, "calibration"_a, py::kw_only(), "scenario"_a = py::none(), "marker_height"_a = 0.0,
       "Detect the territory, the objects and the robot in an (H, W, 3) uint8 RGB image: a terraclean-detections "
-      "dict in floor metres. `scenario` gives the robot's marker size and body (defaults otherwise).");
+      "dict in floor metres. `scenario` gives the robot's marker size and body (defaults otherwise); "
+      "`marker_height` [m] how far above the floor the marker is (needs a calibration with a camera matrix).");
 
   m.def(
       "calibrate_from_markers",

@@ -54,6 +54,25 @@ TEST(VisionCalibration, ExactCalibrationOfACameraMapsPixelsToTheFloor) {
   EXPECT_NEAR(calibration.metres_per_pixel({0.0, 0.0}), 1.2 / 720.0, 1.2 / 720.0 * 0.05);
 }
 
+TEST(VisionCalibration, RecoversTheCameraPositionAndSeesPointsAboveTheFloor) {
+  for (const PinholeCamera& camera : {tilted_camera(), PinholeCamera::overhead(OverheadView{})}) {
+    const Calibration calibration = Calibration::of(camera);
+    const auto position = calibration.camera_position();
+    ASSERT_TRUE(position);
+    EXPECT_LT((*position - camera.pose().position).norm(), 1e-9);
+    // A marker 10 cm up, seen where it is, not where its ray meets the floor.
+    for (const Vec2& p : {Vec2{0.0, 0.0}, Vec2{0.45, 0.3}, Vec2{-0.5, -0.35}}) {
+      const Vec2 pixel = *camera.project_point(Eigen::Vector3d(p.x(), p.y(), 0.1));
+      EXPECT_LT((calibration.to_floor_at_height(pixel, 0.1) - p).norm(), 1e-9);
+      // On the floor plane it would seem pushed away from below the camera.
+      EXPECT_GE((calibration.to_floor(pixel) - p).norm(), 0.01 * p.norm());
+    }
+  }
+  const Calibration homography_only = parse_calibration(kValid);
+  EXPECT_FALSE(homography_only.camera_position());
+  EXPECT_THROW(homography_only.to_floor_at_height({640.0, 360.0}, 0.1), CalibrationError);
+}
+
 TEST(VisionCalibration, FileRoundTripGivesTheSameNumbers) {
   const Calibration calibration = Calibration::of(tilted_camera());
   const Calibration back = calibration_from_json(calibration_to_json(calibration));

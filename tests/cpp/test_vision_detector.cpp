@@ -116,6 +116,28 @@ TEST(VisionDetector, FindsEverythingInAFrameDrawnWithPrimitives) {
   EXPECT_LT(heading_error(found.robot->heading, scene.robot.pose.heading), degrees(1.0));
 }
 
+TEST(VisionDetector, AMarkerAboveTheFloorIsPlacedByItsHeight) {
+  scenario::Scenario scene = kegelring();
+  scene.robot.pose = {{0.35, 0.25}, 0.8};  // off-centre, where the parallax is large
+  scene.objects.clear();
+  const PinholeCamera camera = testing::straight_camera();
+  const cv::Mat frame = testing::draw_scene(scene, camera, 0.1);
+  DetectorConfig config = config_for(scene);
+  Detector flat(Calibration::of(camera), config);
+  const auto seen_flat = flat.detect(frame).robot;
+  config.marker_height = 0.1;
+  Detector raised(Calibration::of(camera), config);
+  const auto seen_raised = raised.detect(frame).robot;
+  ASSERT_TRUE(seen_flat && seen_raised);
+  // On the floor plane the 10 cm marker looks 0.43 * 0.1 / 1.9 = 2.3 cm further out.
+  EXPECT_GT((seen_flat->position - scene.robot.pose.position).norm(), 0.015);
+  EXPECT_LT((seen_raised->position - scene.robot.pose.position).norm(), 0.003);
+  EXPECT_LT(heading_error(seen_raised->heading, scene.robot.pose.heading), degrees(1.0));
+  // Without a camera matrix the height cannot be used.
+  const Calibration homography_only(camera.image(), Calibration::of(camera).image_to_floor());
+  EXPECT_THROW(Detector(homography_only, config), CalibrationError);
+}
+
 TEST(VisionDetector, MeetsTheBoundsAtModerateNoiseStraightDown) {
   expect_within_bounds(kegelring(), testing::straight_camera(), 1.0);
 }

@@ -106,8 +106,10 @@ inline std::array<Vec2, 4> marker_corners(const scenario::Pose& pose, double siz
 
 /// A frame drawn with OpenCV primitives through an undistorted camera: a
 /// uniform floor, the line ring, discs for every object (in saturated
-/// colours), the robot's grey body, white plate and warped ArUco marker.
-inline cv::Mat draw_scene(const scenario::Scenario& scene, const vision::PinholeCamera& camera) {
+/// colours), the robot's grey body, white plate and warped ArUco marker,
+/// the marker `marker_height` [m] above the floor (the rest on it).
+inline cv::Mat draw_scene(const scenario::Scenario& scene, const vision::PinholeCamera& camera,
+                          double marker_height = 0.0) {
   const vision::ImageSize size = camera.image();
   cv::Mat frame(size.height, size.width, CV_8UC3, cv::Scalar(200, 200, 200));
   constexpr int kShift = 4;  // Sub-pixel bits of cv::fillPoly.
@@ -154,7 +156,7 @@ inline cv::Mat draw_scene(const scenario::Scenario& scene, const vision::Pinhole
   const std::vector<cv::Point2f> source{{-0.5F, -0.5F}, {edge, -0.5F}, {edge, edge}, {-0.5F, edge}};
   std::vector<cv::Point2f> target;
   for (const Vec2& c : corners) {
-    const Vec2 p = *camera.project(c);
+    const Vec2 p = *camera.project_point(Eigen::Vector3d(c.x(), c.y(), marker_height));
     target.emplace_back(static_cast<float>(p.x()), static_cast<float>(p.y()));
   }
   cv::warpPerspective(marker_bgr, frame, cv::getPerspectiveTransform(source, target), frame.size(), cv::INTER_LINEAR,

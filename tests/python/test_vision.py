@@ -170,3 +170,22 @@ def test_vision_clears_kegelring_in_two_minutes_for_nine_of_ten_seeds(ring):
 def test_vision_clears_kegelring_through_a_tilted_camera(ring):
     run_ = terraclean.simulate(ring, perception="vision", camera_tilt=math.radians(20), seed=3)
     assert run_.outcome == "cleared", run_.reason
+
+
+def test_marker_height_needs_a_camera_matrix(cli, frame_files, tmp_path, ring, camera):
+    png, calib = frame_files
+    # The exact calibration carries the camera matrix: a marker height is accepted.
+    seen = vision.detect(vision.render_camera(ring, camera=camera), camera.calibration(), scenario=ring,
+                         marker_height=0.0)
+    assert seen["robot"] is not None
+    document = json.loads(calib.read_text())
+    assert document["camera_matrix"] is not None
+    document["camera_matrix"] = None
+    bare = tmp_path / "homography-only.json"
+    bare.write_text(json.dumps(document))
+    result = run(cli, "detect", str(png), "--calib", str(bare), "--marker-height", "0.1")
+    assert result.returncode == 2 and "camera_matrix" in result.stderr, result.stderr
+    negative = run(cli, "detect", str(png), "--calib", str(calib), "--marker-height", "-1")
+    assert negative.returncode == 2 and "--marker-height must be within [0, 1) m, got -1" in negative.stderr
+    with pytest.raises(ValueError, match="marker_height"):
+        vision.detect(np.zeros((720, 1280, 3), np.uint8), camera.calibration(), marker_height=2.0)

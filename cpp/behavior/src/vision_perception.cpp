@@ -4,9 +4,10 @@
 
 namespace terraclean::behavior {
 
-vision::DetectorConfig detector_config(const scenario::Robot& robot, double line_width) {
+vision::DetectorConfig detector_config(const scenario::Robot& robot, double line_width, double marker_height) {
   vision::DetectorConfig config;
   config.line_width = line_width;
+  config.marker_height = marker_height;
   config.marker_size = robot.marker_size;
   config.robot_footprint = robot.footprint;
   return config;
@@ -19,10 +20,10 @@ vision::TrackerConfig tracker_config(const scenario::Robot& robot) {
 }
 
 VisionPerception::VisionPerception(const scenario::Scenario& scenario, vision::FrameSource& camera,
-                                   vision::Calibration calibration, FrameObserver observer)
+                                   vision::Calibration calibration, FrameObserver observer, double marker_height)
     : scenario_(scenario),
       camera_(camera),
-      detector_(std::move(calibration), detector_config(scenario.robot, scenario.line_width)),
+      detector_(std::move(calibration), detector_config(scenario.robot, scenario.line_width, marker_height)),
       tracker_(tracker_config(scenario.robot)),
       observer_(std::move(observer)) {}
 

@@ -30,9 +30,45 @@ Calibration::Calibration(ImageSize image, const Eigen::Matrix3d& image_to_floor,
 Calibration Calibration::of(const PinholeCamera& camera) {
   const Eigen::Matrix3d image_to_floor = camera.floor_to_image().inverse();
   if (camera.distortion().none()) {
-    return Calibration(camera.image(), image_to_floor);
+    return Calibration(camera.image(), image_to_floor, camera.intrinsics());
   }
   return Calibration(camera.image(), image_to_floor, camera.intrinsics(), camera.distortion());
+}
+
+std::optional<Eigen::Vector3d> Calibration::camera_position() const {
+  if (!intrinsics_) {
+    return std::nullopt;
+  }
+  // floor_to_image = s K [r1 r2 t]: scale the columns so that r1 is a unit
+  // vector, pick the sign that puts the floor in front of the camera, and
+  // C = -R^T t with R = [r1 r2 r1 x r2].
+  Eigen::Matrix3d m = intrinsics_->matrix().inverse() * floor_to_image_;
+  double scale = 2.0 / (m.col(0).norm() + m.col(1).norm());
+  if (m(2, 2) * scale < 0.0) {
+    scale = -scale;  // t_z > 0: the floor's origin lies in front of the camera
+  }
+  m *= scale;
+  Eigen::Matrix3d rotation;
+  rotation.col(0) = m.col(0).normalized();
+  rotation.col(1) = m.col(1).normalized();
+  rotation.col(2) = rotation.col(0).cross(rotation.col(1));
+  const Eigen::Vector3d centre = -rotation.transpose() * m.col(2);
+  // The camera looks down at the floor from above.
+  return Eigen::Vector3d(centre.x(), centre.y(), std::abs(centre.z()));
+}
+
+Vec2 Calibration::to_floor_at_height(const Vec2& pixel, double height) const {
+  const Vec2 floor = to_floor(pixel);
+  if (height == 0.0) {
+    return floor;
+  }
+  const std::optional<Eigen::Vector3d> camera = camera_position();
+  if (!camera) {
+    throw CalibrationError("a point above the floor needs a calibration with a camera_matrix");
+  }
+  // Along the ray from the camera through the floor point, up to `height`.
+  const Vec2 foot(camera->x(), camera->y());
+  return foot + (floor - foot) * ((camera->z() - height) / camera->z());
 }
 
 Vec2 Calibration::undistort(const Vec2& pixel) const {

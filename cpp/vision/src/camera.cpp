@@ -88,8 +88,11 @@ PinholeCamera PinholeCamera::overhead(const OverheadView& view) {
 }
 
 std::optional<Vec2> PinholeCamera::project(const Vec2& floor) const {
-  const Eigen::Vector3d camera =
-      pose_.world_to_camera * (Eigen::Vector3d(floor.x(), floor.y(), 0.0) - pose_.position);
+  return project_point(Eigen::Vector3d(floor.x(), floor.y(), 0.0));
+}
+
+std::optional<Vec2> PinholeCamera::project_point(const Eigen::Vector3d& point) const {
+  const Eigen::Vector3d camera = pose_.world_to_camera * (point - pose_.position);
   if (camera.z() <= 1e-9) {
     return std::nullopt;
   }

@@ -84,12 +84,12 @@ bool in_footprint(const scenario::Pose& pose, const scenario::Footprint& footpri
          std::abs(d.dot(left)) <= 0.5 * footprint.width + margin;
 }
 
-/// The pose of a marker from its four raw-pixel corners in OpenCV's order:
-/// centre where the floor-mapped diagonals cross, heading along the mean of
+/// The pose of a marker `height` [m] above the floor from its four raw-pixel
+/// corners in OpenCV's order: centre where the floor-mapped diagonals cross, heading along the mean of
 /// the edges corner 0 -> 1 and corner 3 -> 2.
-scenario::Pose marker_pose(const Calibration& calibration, const std::array<Vec2, 4>& corners) {
+scenario::Pose marker_pose(const Calibration& calibration, const std::array<Vec2, 4>& corners, double height) {
   std::array<Vec2, 4> floor;
-  for (std::size_t i = 0; i < 4; ++i) floor[i] = calibration.to_floor(corners[i]);
+  for (std::size_t i = 0; i < 4; ++i) floor[i] = calibration.to_floor_at_height(corners[i], height);
   const Vec2 diagonal_a = floor[2] - floor[0];
   const Vec2 diagonal_b = floor[3] - floor[1];
   const double denominator = geometry::cross(diagonal_a, diagonal_b);
@@ -125,7 +125,12 @@ struct Detector::Workspace {
 };
 
 Detector::Detector(Calibration calibration, DetectorConfig config)
-    : calibration_(std::move(calibration)), config_(config), workspace_(std::make_unique<Workspace>()) {}
+    : calibration_(std::move(calibration)), config_(config), workspace_(std::make_unique<Workspace>()) {
+  if (!(config_.marker_height >= 0.0) || (config_.marker_height > 0.0 && !calibration_.camera_position())) {
+    throw CalibrationError("a marker " + std::to_string(config_.marker_height) +
+                           " m above the floor needs a calibration with a camera_matrix (and a height >= 0)");
+  }
+}
 Detector::~Detector() = default;
 Detector::Detector(Detector&&) noexcept = default;
 Detector& Detector::operator=(Detector&&) noexcept = default;
@@ -144,7 +149,7 @@ FrameDetections Detector::detect(const cv::Mat& frame) {
   const Clock::time_point marker_start = Clock::now();
   if (const std::optional<std::array<Vec2, 4>> corners = find_marker(frame)) {
     detections.marker_corners = *corners;
-    detections.robot = marker_pose(calibration_, *corners);
+    detections.robot = marker_pose(calibration_, *corners, config_.marker_height);
   }
   detections.times.marker = milliseconds_since(marker_start);
 

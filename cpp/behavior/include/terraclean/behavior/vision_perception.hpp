@@ -16,9 +16,11 @@
 
 namespace terraclean::behavior {
 
-/// The detector's settings for `robot` (its marker size and body) and a
-/// boundary line `line_width` wide [m].
-vision::DetectorConfig detector_config(const scenario::Robot& robot, double line_width = 0.05);
+/// The detector's settings for `robot` (its marker size and body), a
+/// boundary line `line_width` wide and a marker `marker_height` above the
+/// floor [m].
+vision::DetectorConfig detector_config(const scenario::Robot& robot, double line_width = 0.05,
+                                       double marker_height = 0.0);
 /// The tracker's settings for `robot`.
 vision::TrackerConfig tracker_config(const scenario::Robot& robot);
 
@@ -29,8 +31,10 @@ class VisionPerception final : public Perception {
  public:
   /// `scenario` gives the territory the loop plans in and the robot's shape;
   /// it and `camera` must outlive the perception.
+  /// `marker_height` [m]: how far above the floor the robot's marker is
+  /// (needs a calibration with a camera matrix when > 0).
   VisionPerception(const scenario::Scenario& scenario, vision::FrameSource& camera, vision::Calibration calibration,
-                   FrameObserver observer = {});
+                   FrameObserver observer = {}, double marker_height = 0.0);
 
   /// Takes the next frame. Objects still on the territory are `objects`
   /// (circles of their detected circumscribed radius), those fully outside

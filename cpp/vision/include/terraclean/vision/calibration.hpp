@@ -45,6 +45,14 @@ class Calibration {
   /// (the square root of the local area scale).
   double metres_per_pixel(const Vec2& floor) const;
 
+  /// Where the camera's optical centre is, in the world [m]: recovered from
+  /// the homography and the camera matrix; nullopt without a camera matrix.
+  std::optional<Eigen::Vector3d> camera_position() const;
+  /// The floor position (x, y) [m] of the point `height` [m] above the floor
+  /// that raw pixel `pixel` [px] sees: a marker on top of the robot, say.
+  /// Needs the camera matrix (throws CalibrationError without it).
+  Vec2 to_floor_at_height(const Vec2& pixel, double height) const;
+
  private:
   ImageSize image_;
   Eigen::Matrix3d image_to_floor_;

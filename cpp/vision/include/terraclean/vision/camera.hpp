@@ -84,6 +84,8 @@ class PinholeCamera {
   /// The pixel [px] where the floor point `floor` [m] appears, distortion
   /// included; nullopt if it lies behind the camera.
   std::optional<Vec2> project(const Vec2& floor) const;
+  /// The same for any world point `point` [m], e.g. one above the floor.
+  std::optional<Vec2> project_point(const Eigen::Vector3d& point) const;
   /// The floor point [m] seen at pixel `pixel` [px]; nullopt if that ray
   /// does not meet the floor in front of the camera.
   std::optional<Vec2> floor_point(const Vec2& pixel) const;

@@ -18,6 +18,7 @@ namespace terraclean::vision {
 
 struct DetectorConfig {
   double marker_size = 0.06;              ///< Side of the robot's marker [m].
+  double marker_height = 0.0;             ///< Height of the marker above the floor [m]; > 0 needs a calibration with a camera matrix.
   int robot_marker_id = 0;                ///< DICT_4X4_50 id of the robot's marker.
   scenario::Footprint robot_footprint;    ///< Robot body, masked out of the object search [m].
   double min_object_radius = 0.01;        ///< Smaller blobs are noise [m].
