@@ -15,6 +15,7 @@
 #include "commands.hpp"
 #include "exit_codes.hpp"
 #include "terraclean/behavior/vision_perception.hpp"
+#include "terraclean/render/top_down.hpp"
 #include "terraclean/scenario/file_io.hpp"
 #include "terraclean/scenario/json.hpp"
 #include "terraclean/scenario/json_layout.hpp"
@@ -96,9 +97,7 @@ int run_detect(const DetectArguments& args) {
     const std::string text = args.json ? scenario::layout_json(vision::detections_to_json(seen)) : summarize(seen) + "\n";
     if (!args.overlay.empty()) {
       vision::draw_detections(frame, seen, calibration);
-      std::vector<unsigned char> png;
-      cv::imencode(".png", frame, png);
-      scenario::write_file_atomically(args.overlay, std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
+      render::save_png(frame, args.overlay);
     }
     if (!args.output.empty()) {
       scenario::write_file_atomically(args.output, text);
