@@ -91,7 +91,7 @@ class VideoRecorder {
 class CameraRecorder {
  public:
   CameraRecorder(const std::string& path, const vision::PinholeCamera& camera, bool draw)
-      : path_(path), camera_(camera), draw_(draw) {}
+      : path_(path), calibration_(vision::Calibration::of(camera)), draw_(draw) {}
 
   void observe(const vision::Frame& frame, const vision::Detections& detections) {
     if (frame.time + 1e-9 < next_frame_) {
@@ -101,7 +101,7 @@ class CameraRecorder {
     cv::Mat picture = frame.image;
     if (draw_) {
       picture = frame.image.clone();
-      vision::draw_detections(picture, detections, vision::Calibration::of(camera_));
+      vision::draw_detections(picture, detections, calibration_);
     }
     if (!writer_.isOpened()) {
       writer_.open(path_, cv::VideoWriter::fourcc('m', 'p', '4', 'v'), kFramesPerSecond, picture.size());
@@ -115,7 +115,7 @@ class CameraRecorder {
  private:
   static constexpr double kFramesPerSecond = 25.0;
   std::string path_;
-  vision::PinholeCamera camera_;
+  vision::Calibration calibration_;
   bool draw_;
   cv::VideoWriter writer_;
   double next_frame_ = 0.0;
