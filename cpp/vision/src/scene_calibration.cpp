@@ -24,14 +24,6 @@ Calibration with_lens(const cv::Mat& frame, const Eigen::Matrix3d& image_to_floo
   return Calibration(size, image_to_floor, lens->intrinsics, lens->distortion);
 }
 
-/// Undistorts raw pixels through `lens`, if any.
-Vec2 undistorted(const Vec2& pixel, const cv::Mat& frame, const std::optional<Lens>& lens) {
-  if (!lens) {
-    return pixel;
-  }
-  return with_lens(frame, Eigen::Matrix3d::Identity(), lens).undistort(pixel);
-}
-
 Eigen::Matrix3d homography(const std::vector<cv::Point2d>& pixels, const std::vector<cv::Point2d>& floor) {
   const cv::Mat h = cv::findHomography(pixels, floor, 0);
   if (h.empty()) {
@@ -87,11 +79,13 @@ Calibration calibrate_from_markers(const cv::Mat& frame, const std::vector<Marke
   std::vector<int> ids;
   cv::aruco::detectMarkers(grey, dictionary, corners, ids, parameters);
 
+  // Undistorts through `lens`, if any; raw pixels stay as they are without.
+  const Calibration lens_only = with_lens(frame, Eigen::Matrix3d::Identity(), lens);
   std::map<int, Vec2> seen;
   for (std::size_t i = 0; i < ids.size(); ++i) {
     std::vector<Vec2> points;
     for (const cv::Point2f& corner : corners[i]) {
-      points.push_back(undistorted({corner.x, corner.y}, frame, lens));
+      points.push_back(lens_only.undistort({corner.x, corner.y}));
     }
     seen[ids[i]] = diagonal_crossing(points);
   }
