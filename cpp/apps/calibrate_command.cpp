@@ -76,9 +76,7 @@ geometry::ConvexRegion territory_of(const CalibrateArguments& args) {
   }
   scenario::GeneratorOptions spec;
   scenario::parse_territory_spec(args.territory, spec);
-  return spec.territory == scenario::TerritoryShape::circle
-             ? geometry::ConvexRegion::circle({0.0, 0.0}, spec.territory_size)
-             : geometry::ConvexRegion::square({0.0, 0.0}, spec.territory_size);
+  return scenario::territory_of(spec);
 }
 
 int run_calibrate(const CalibrateArguments& args) {

@@ -192,12 +192,16 @@ void parse_radius_spec(const std::string& spec, GeneratorOptions& options) {
   options.radius_max = colon == std::string::npos ? options.radius_min : parse_number(spec.substr(colon + 1), "radius");
 }
 
+geometry::ConvexRegion territory_of(const GeneratorOptions& options) {
+  return options.territory == TerritoryShape::circle
+             ? geometry::ConvexRegion::circle({0.0, 0.0}, options.territory_size)
+             : geometry::ConvexRegion::square({0.0, 0.0}, options.territory_size);
+}
+
 Scenario generate(const GeneratorOptions& options) {
   check_options(options);
   Scenario scenario;
-  scenario.territory = options.territory == TerritoryShape::circle
-                           ? geometry::ConvexRegion::circle({0.0, 0.0}, options.territory_size)
-                           : geometry::ConvexRegion::square({0.0, 0.0}, options.territory_size);
+  scenario.territory = territory_of(options);
   scenario.robot = options.robot;
   scenario.name = !options.name.empty()
                       ? options.name

@@ -38,6 +38,10 @@ class GeneratorError : public std::runtime_error {
 /// GeneratorError naming the text if it is not of that form.
 void parse_territory_spec(const std::string& spec, GeneratorOptions& options);
 
+/// The territory `options` describe: a circle of radius, or a square of
+/// side, `territory_size` [m] around the origin.
+geometry::ConvexRegion territory_of(const GeneratorOptions& options);
+
 /// Sets the radius range from "MIN:MAX" or a single "RADIUS" [m]. Throws
 /// GeneratorError naming the text if it is not of that form.
 void parse_radius_spec(const std::string& spec, GeneratorOptions& options);
