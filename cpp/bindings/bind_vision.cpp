@@ -68,9 +68,7 @@ void bind_vision(py::module_& m) {
       .def_static("load", [](const py::object& path) { return vision::load_calibration(fspath(path)); }, "path"_a)
       .def_static("from_dict",
                   [](const py::dict& document) {
-                    return vision::calibration_from_json(
-                        nlohmann::ordered_json::parse(py::module_::import("json").attr("dumps")(document).cast<std::string>()),
-                        "<dict>");
+                    return vision::calibration_from_json(to_json(document), "<dict>");
                   },
                   "document"_a)
       .def("save", [](const Calibration& c, const py::object& path) { vision::save_calibration(c, fspath(path)); },

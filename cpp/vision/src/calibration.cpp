@@ -39,9 +39,9 @@ std::optional<Eigen::Vector3d> Calibration::camera_position() const {
   if (!intrinsics_) {
     return std::nullopt;
   }
-  // floor_to_image = s K [r1 r2 t]: scale the columns so that r1 is a unit
-  // vector, pick the sign that puts the floor in front of the camera, and
-  // C = -R^T t with R = [r1 r2 r1 x r2].
+  // floor_to_image = s K [r1 r2 t]: scale the columns so that r1 and r2 are
+  // unit vectors on average, pick the sign that puts the floor in front of
+  // the camera, and C = -R^T t with R = [r1 r2 r1 x r2].
   Eigen::Matrix3d m = intrinsics_->matrix().inverse() * floor_to_image_;
   double scale = 2.0 / (m.col(0).norm() + m.col(1).norm());
   if (m(2, 2) * scale < 0.0) {
