@@ -25,7 +25,7 @@ endforeach()
 # The planning tests check every plan with an independent checker that shares
 # no code with the planner.
 if(TARGET test_planning)
-  target_sources(test_planning PRIVATE support/plan_checker.cpp)
+  target_sources(test_planning PRIVATE support/plan_checker.cpp support/checker_geometry.cpp)
 endif()
 
 

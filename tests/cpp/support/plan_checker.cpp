@@ -7,21 +7,29 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdio>
-#include <limits>
 #include <optional>
 #include <set>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "support/checker_geometry.hpp"
+
 namespace terraclean::test {
 namespace {
 
+using checker::axis_offset;
+using checker::distance;
+using checker::distance_to_corridor;
+using checker::distance_to_segment;
+using checker::heading_vector;
+using checker::kPi;
+using checker::Point;
+using checker::Territory;
+using checker::wrap_angle;
+
 using Json = nlohmann::json;
 using Messages = std::vector<std::string>;
-
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
 // Tolerances of the plan contract (ARCHITECTURE.md, "Plan").
 constexpr double kContactTolerance = 1e-9;  ///< Overlap allowed between bodies, and with the boundary [m].
@@ -31,174 +39,6 @@ constexpr double kAngleTolerance = 1e-6;    ///< Rotation [rad].
 constexpr double kAxisTolerance = 1e-6;     ///< Distance of a final position from the corridor axis [m].
 constexpr double kStartTolerance = 1e-3;    ///< Start place against c - u (r + R_MR) [m].
 constexpr double kEndpointTolerance = 1e-9; ///< Path ends against robot position and start [m].
-/// Two boundary distances closer than this count as a tie: the nearest
-/// boundary point, and so the minimal heading, is then not unique [m].
-constexpr double kTieTolerance = 1e-6;
-
-// ---------------------------------------------------------------- geometry
-
-/// A point or vector of the plane [m].
-struct Point {
-  double x = 0.0;
-  double y = 0.0;
-};
-
-Point operator+(Point a, Point b) { return {a.x + b.x, a.y + b.y}; }
-Point operator-(Point a, Point b) { return {a.x - b.x, a.y - b.y}; }
-Point operator*(double s, Point a) { return {s * a.x, s * a.y}; }
-double dot(Point a, Point b) { return a.x * b.x + a.y * b.y; }
-double norm(Point a) { return std::hypot(a.x, a.y); }
-double distance(Point a, Point b) { return norm(a - b); }
-
-/// The unit vector of heading `angle` [rad].
-Point heading_vector(double angle) { return {std::cos(angle), std::sin(angle)}; }
-
-/// `u` turned a quarter turn counter-clockwise.
-Point left_normal(Point u) { return {-u.y, u.x}; }
-
-/// `angle` wrapped to [-pi, pi] [rad].
-double wrap_angle(double angle) { return std::remainder(angle, 2.0 * kPi); }
-
-/// Distance from `p` to the segment from `a` to `b` [m].
-double distance_to_segment(Point p, Point a, Point b) {
-  const Point ab = b - a;
-  const double length_squared = dot(ab, ab);
-  if (length_squared == 0.0) {
-    return distance(p, a);
-  }
-  const double t = std::clamp(dot(p - a, ab) / length_squared, 0.0, 1.0);
-  return distance(p, a + t * ab);
-}
-
-/// Distance from `p` to the rectangle that runs `length` from `origin` along
-/// the unit vector `u`, `half_width` to each side of its axis; 0 inside [m].
-double distance_to_corridor(Point p, Point origin, Point u, double length, double half_width) {
-  const Point d = p - origin;
-  const double along = dot(d, u);
-  const double across = std::abs(dot(d, left_normal(u)));
-  const double beyond_ends = std::max({0.0, -along, along - length});
-  const double beyond_sides = std::max(0.0, across - half_width);
-  return std::hypot(beyond_ends, beyond_sides);
-}
-
-/// One edge of a counter-clockwise convex polygon, with its outward unit normal.
-struct Edge {
-  Point from;
-  Point to;
-  Point outward;
-};
-
-/// The territory A: a disc or a convex polygon.
-class Territory {
- public:
-  static Territory circle(Point center, double radius) {
-    Territory territory;
-    territory.is_circle_ = true;
-    territory.center_ = center;
-    territory.radius_ = radius;
-    return territory;
-  }
-
-  /// `vertices` in either orientation; they are put counter-clockwise.
-  /// Zero-length edges are dropped. Requires a non-degenerate convex polygon.
-  static Territory polygon(std::vector<Point> vertices) {
-    if (signed_area(vertices) < 0.0) {
-      std::reverse(vertices.begin(), vertices.end());
-    }
-    Territory territory;
-    for (std::size_t i = 0; i < vertices.size(); ++i) {
-      const Point from = vertices[i];
-      const Point to = vertices[(i + 1) % vertices.size()];
-      const double length = distance(from, to);
-      if (length > 0.0) {
-        const Point along = (1.0 / length) * (to - from);
-        territory.edges_.push_back({from, to, {along.y, -along.x}});
-      }
-    }
-    return territory;
-  }
-
-  /// Signed area of the polygon: positive for counter-clockwise vertices [m^2].
-  static double signed_area(const std::vector<Point>& vertices) {
-    double twice_area = 0.0;
-    for (std::size_t i = 0; i < vertices.size(); ++i) {
-      const Point a = vertices[i];
-      const Point b = vertices[(i + 1) % vertices.size()];
-      twice_area += a.x * b.y - b.x * a.y;
-    }
-    return 0.5 * twice_area;
-  }
-
-  /// Negative inside (minus the distance to the boundary), positive outside
-  /// (the distance to the territory) [m].
-  double signed_distance(Point p) const {
-    if (is_circle_) {
-      return distance(p, center_) - radius_;
-    }
-    double deepest = -kInfinity;
-    for (const Edge& edge : edges_) {
-      deepest = std::max(deepest, dot(edge.outward, p - edge.from));
-    }
-    if (deepest <= 0.0) {
-      return deepest;
-    }
-    double nearest = kInfinity;
-    for (const Edge& edge : edges_) {
-      nearest = std::min(nearest, distance_to_segment(p, edge.from, edge.to));
-    }
-    return nearest;
-  }
-
-  /// Distance from `origin`, inside, along the unit vector `u` to where the
-  /// ray leaves the territory [m].
-  double exit_distance(Point origin, Point u) const {
-    if (is_circle_) {
-      const Point d = origin - center_;
-      const double half_b = dot(u, d);
-      const double c = dot(d, d) - radius_ * radius_;
-      return -half_b + std::sqrt(std::max(0.0, half_b * half_b - c));
-    }
-    double exit = kInfinity;
-    for (const Edge& edge : edges_) {
-      const double approach = dot(edge.outward, u);
-      if (approach > 0.0) {
-        exit = std::min(exit, std::max(0.0, dot(edge.outward, edge.from - origin)) / approach);
-      }
-    }
-    return exit;
-  }
-
-  /// The heading from `p`, inside, to its nearest boundary point [rad], or
-  /// nothing when that point is not unique (within kTieTolerance).
-  std::optional<double> nearest_boundary_heading(Point p) const {
-    if (is_circle_) {
-      const Point d = p - center_;
-      if (norm(d) <= kTieTolerance) {
-        return std::nullopt;
-      }
-      return std::atan2(d.y, d.x);
-    }
-    const double deepest = signed_distance(p);
-    std::optional<double> heading;
-    int nearest_edges = 0;
-    for (const Edge& edge : edges_) {
-      if (dot(edge.outward, p - edge.from) >= deepest - kTieTolerance) {
-        ++nearest_edges;
-        heading = std::atan2(edge.outward.y, edge.outward.x);
-      }
-    }
-    if (nearest_edges != 1) {
-      return std::nullopt;
-    }
-    return heading;
-  }
-
- private:
-  bool is_circle_ = false;
-  Point center_;
-  double radius_ = 0.0;
-  std::vector<Edge> edges_;
-};
 
 // ---------------------------------------------------------------- messages
 
@@ -562,9 +402,6 @@ void check_path(const PushContext& context, const PushRecord& push, std::optiona
     }
   }
 }
-
-/// Distance of `p` from the corridor axis through `c` along `u` [m].
-double axis_offset(Point p, Point c, Point u) { return std::abs(dot(p - c, left_normal(u))); }
 
 /// The pushed object's final position.
 void check_object_final(const PushContext& context, const PushRecord& push, Messages& out) {
