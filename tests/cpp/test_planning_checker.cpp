@@ -4,7 +4,8 @@
 // Common setup: the robot has R_MR = 0.11 m and a 0.15 m x 0.13 m footprint,
 // so its circumscribed radius is rho = 0.099247 m; an object of radius r has
 // its start place r + R_MR behind its centre, and ends fully outside once its
-// centre is r beyond the boundary.
+// centre is r beyond the boundary. Plans of format version 2 are built from
+// the same pushes, each given its kind.
 
 #include <gtest/gtest.h>
 
@@ -482,12 +483,12 @@ TEST(PlanChecker, CatchesUnknownReason) {
 TEST(PlanChecker, CatchesWrongFormatVersionAlgorithmAndOutcome) {
   json plan = one_object_circle_plan();
   plan["format"] = "terraclean-run";
-  plan["version"] = 2;
+  plan["version"] = 3;
   plan["algorithm"] = "greedy";
   plan["outcome"] = "done";
   const auto messages = check_plan(circle_scenario({circle_can1()}), plan);
   EXPECT_TRUE(HasMessage(messages, "plan: format is 'terraclean-run', expected 'terraclean-plan'"));
-  EXPECT_TRUE(HasMessage(messages, "plan: version is 2, expected 1"));
+  EXPECT_TRUE(HasMessage(messages, "plan: version is 3, expected 1 or 2"));
   EXPECT_TRUE(HasMessage(messages, "plan: unknown algorithm 'greedy'"));
   EXPECT_TRUE(HasMessage(messages, "plan: unknown outcome 'done'"));
 }
@@ -511,6 +512,433 @@ TEST(PlanChecker, ReportsMalformedPushesInsteadOfThrowing) {
   EXPECT_TRUE(HasMessage(messages, "push 0 (can1): path is not an array"));
   EXPECT_NO_THROW(check_plan(json::array(), json("not a plan")));
   EXPECT_FALSE(check_plan(json::object(), json::object()).empty());
+}
+
+// ---------------------------------------------------------------- format version 2
+
+json plan_v2(json pushes, const std::string& outcome = "cleared", json remaining = json::array()) {
+  json plan = plan_with(std::move(pushes), outcome, std::move(remaining));
+  plan["version"] = 2;
+  plan["algorithm"] = "extended";
+  plan["stats"]["relocations"] = 0;
+  plan["stats"]["search_nodes"] = 12;
+  plan["stats"]["bound"] = nullptr;
+  return plan;
+}
+
+json out_push(json base) {
+  base["kind"] = "out";
+  return base;
+}
+
+json group_push(json base, std::vector<std::string> carried) {
+  base["kind"] = "group";
+  base["carried"] = std::move(carried);
+  return base;
+}
+
+json relocation(json base, double distance) {
+  base["kind"] = "relocate";
+  base["distance"] = distance;
+  return base;
+}
+
+// A group push in the disc: can1 at (0.1, 0), r = 0.035, goes along +x (its
+// minimal corridor, 0.4 m) and carries can2 at (0.2, 0.03), r = 0.035, and
+// can3 at (0.3, -0.02), r = 0.03. Both are ahead (s = 0.1, 0.2) and in the
+// front band (lateral 0.03 <= 0.11 - 0.035 = 0.075, 0.02 <= 0.08). The robot
+// comes from (-0.3, 0) to the start place (-0.045, 0) and ends at (0.39, 0),
+// its circle inside as after a push out. can1 ends at
+// (0.535, 0): D = 0.435, so the front face ends 0.4 ahead of c, on the line
+// at x = 0.5. can2's rear (s - r = 0.065) moves 0.335 to the face: its centre
+// ends at (0.535, 0.03), 0.50084 m from the centre, r beyond the line and
+// more; can3's rear (0.17) moves 0.23: centre (0.53, -0.02), 0.500377 m.
+json group_cans() {
+  return {object("can1", 0.1, 0.0, 0.035), object("can2", 0.2, 0.03, 0.035), object("can3", 0.3, -0.02, 0.03)};
+}
+
+json group_scenario(json objects = group_cans()) {
+  return circle_scenario(std::move(objects), robot_at(-0.3, 0.0));
+}
+
+json can1_group_push(std::vector<std::string> carried = {"can2", "can3"}) {
+  return group_push(push("can1", 0.0, 0.0, {-0.045, 0.0}, 0.4, 0.22, {{-0.3, 0.0}, {-0.045, 0.0}}, {0.535, 0.0},
+                         {0.39, 0.0}),
+                    std::move(carried));
+}
+
+// A relocation and then a push out of the same object, in the square:
+// can1 at (-0.2, 0), r = 0.035, its minimal corridor to the left (0.3 m),
+// moves up (rotation -pi/2) by d = 0.25 to (-0.2, 0.25). Start place
+// (-0.2, -0.145), reached round the corner (0, -0.145) from the origin; the
+// robot backs off to r + R_MR behind the object, (-0.2, 0.105), which is the
+// start place of the push out: up, now the minimal corridor (0.25 m to the
+// top, 0.3 m to the left).
+json relocated_can() { return {object("can1", -0.2, 0.0, 0.035)}; }
+
+json can1_relocation(double distance = 0.25, XY robot_final = {-0.2, 0.105}) {
+  return relocation(push("can1", kPi / 2, -kPi / 2, {-0.2, -0.145}, distance, 0.22,
+                         {{0.0, 0.0}, {0.0, -0.145}, {-0.2, -0.145}}, {-0.2, distance}, robot_final),
+                    distance);
+}
+
+json relocated_can1_out(std::vector<XY> path = {{-0.2, 0.105}, {-0.2, 0.105}}) {
+  return out_push(push("can1", kPi / 2, 0.0, {-0.2, 0.105}, 0.25, 0.22, std::move(path), {-0.2, 0.535}, {-0.2, 0.39}));
+}
+
+// A relocation that unblocks another object's corridor, in the square:
+// can2 at (0.35, 0), r = 0.035, sits in can1's corridor (can1 at (0.2, 0),
+// going right). can2 moves down (rotation -pi/2 from its minimal corridor,
+// right) by 0.2 to (0.35, -0.2); its corridor, x in [0.24, 0.46], passes
+// can1 0.005 m clear. The robot comes from (0, 0.145) to the start place
+// (0.35, 0.145) and backs off to (0.35, -0.055). can1's corridor, y in
+// [-0.11, 0.11], now passes can2 0.055 m clear; the robot reaches can1's
+// start place (0.055, 0) round it from above. Then can2 goes out to the
+// right from its new place (0.15 m), reached round (0.205, 0).
+json unblocking_cans() { return {object("can1", 0.2, 0.0, 0.035), object("can2", 0.35, 0.0, 0.035)}; }
+
+json unblocking_scenario() { return square_scenario(unblocking_cans(), true, robot_at(0.0, 0.145)); }
+
+json can2_relocation(double distance = 0.2) {
+  return relocation(push("can2", -kPi / 2, -kPi / 2, {0.35, 0.145}, distance, 0.22, {{0.0, 0.145}, {0.35, 0.145}},
+                         {0.35, -distance}, {0.35, 0.145 - distance}),
+                    distance);
+}
+
+json unblocked_can1_out() {
+  return out_push(push("can1", 0.0, 0.0, {0.055, 0.0}, 0.3, 0.22,
+                       {{0.35, -0.055}, {0.35, 0.145}, {0.055, 0.145}, {0.055, 0.0}}, {0.535, 0.0}, {0.39, 0.0}));
+}
+
+json relocated_can2_out() {
+  return out_push(push("can2", 0.0, 0.0, {0.205, -0.2}, 0.15, 0.22, {{0.39, 0.0}, {0.205, 0.0}, {0.205, -0.2}},
+                       {0.535, -0.2}, {0.39, -0.2}));
+}
+
+// An oblique group push in the square: boxP at (0.2, -0.1), r = 0.035, goes
+// along u = (0.8, 0.6) (rotation atan2(0.6, 0.8) from its minimal corridor,
+// right), 0.375 m to the right edge; the robot stands at the start place
+// (0.084, -0.187) and ends 0.2 along the axis, at (0.36, 0.02). boxP ends at (0.535, 0.15125): D = 0.41875, so the face
+// ends 0.38375 ahead of c. A carried box of r = 0.03 at s = 0.1 has its rear
+// at 0.07 and moves 0.31375 along u, by (0.251, 0.18825). On the left of the
+// axis (lateral +0.05: centre (0.25, 0)) it ends at (0.501, 0.18825), only
+// 0.001 m beyond the right edge; on the right (lateral -0.05: centre
+// (0.31, -0.08)) it ends at (0.561, 0.10825), fully outside.
+json oblique_scenario(json carried) {
+  return square_scenario({object("boxP", 0.2, -0.1, 0.035), std::move(carried)}, true, robot_at(0.084, -0.187));
+}
+
+json oblique_group_push(const std::string& carried) {
+  const double direction = std::atan2(0.6, 0.8);
+  return group_push(push("boxP", direction, direction, {0.084, -0.187}, 0.375, 0.22, {{0.084, -0.187}, {0.084, -0.187}},
+                         {0.535, 0.15125}, {0.36, 0.02}),
+                    {carried});
+}
+
+// ------------------------------------------------ version 2: valid plans
+
+TEST(PlanCheckerV2, GroupPushCarryingTwoCansOutOfTheDiscPasses) {
+  EXPECT_TRUE(IsValid(check_plan(group_scenario(), plan_v2({can1_group_push()}))));
+}
+
+TEST(PlanCheckerV2, CarriedObjectTouchingTheBandEdgePasses) {
+  // can2 0.075 m off the axis: its disc just reaches R_MR from it.
+  const json scenario = group_scenario(
+      {object("can1", 0.1, 0.0, 0.035), object("can2", 0.2, 0.075, 0.035), object("can3", 0.3, -0.02, 0.03)});
+  EXPECT_TRUE(IsValid(check_plan(scenario, plan_v2({can1_group_push()}))));
+}
+
+TEST(PlanCheckerV2, RelocationThenPushOutOfTheSameObjectPasses) {
+  const json plan = plan_v2({can1_relocation(), relocated_can1_out()});
+  EXPECT_TRUE(IsValid(check_plan(square_scenario(relocated_can()), plan)));
+}
+
+TEST(PlanCheckerV2, RelocationThatUnblocksAnotherObjectsCorridorPasses) {
+  const json plan = plan_v2({can2_relocation(), unblocked_can1_out(), relocated_can2_out()});
+  EXPECT_TRUE(IsValid(check_plan(unblocking_scenario(), plan)));
+}
+
+TEST(PlanCheckerV2, ObliqueGroupPushWithTheCarriedBoxOnTheFarSidePasses) {
+  const json scenario = oblique_scenario(object("boxQ", 0.31, -0.08, 0.03));
+  EXPECT_TRUE(IsValid(check_plan(scenario, plan_v2({oblique_group_push("boxQ")}))));
+}
+
+TEST(PlanCheckerV2, VersionOnePlansReadAsVersionTwoWithOutPushes) {
+  json plan = two_box_plan();
+  plan["version"] = 2;
+  for (json& item : plan["pushes"]) {
+    item["kind"] = "out";
+  }
+  EXPECT_TRUE(IsValid(check_plan(square_scenario(two_boxes()), plan)));
+}
+
+TEST(PlanCheckerV2, AcceptsEveryBoundInTheStats) {
+  for (const json& bound : {json(nullptr), json("depth"), json("nodes"), json("time"), json("relocations")}) {
+    SCOPED_TRACE(bound.dump());
+    json plan = plan_v2({can1_group_push()});
+    plan["stats"]["relocations"] = 1;
+    plan["stats"]["bound"] = bound;
+    EXPECT_TRUE(IsValid(check_plan(group_scenario(), plan)));
+  }
+}
+
+// ------------------------------------------------ version 2: group pushes
+
+TEST(PlanCheckerV2, CatchesCarriedObjectOutsideTheFrontBand) {
+  const json scenario = group_scenario(
+      {object("can1", 0.1, 0.0, 0.035), object("can2", 0.2, 0.081, 0.035), object("can3", 0.3, -0.02, 0.03)});
+  const auto messages = check_plan(scenario, plan_v2({can1_group_push()}));
+  ASSERT_EQ(messages.size(), 1u) << joined(messages);
+  EXPECT_EQ(messages[0], "push 0 (can1): carried can2 is outside the front band: lateral 0.081 m > R_MR - r = 0.075 m");
+}
+
+TEST(PlanCheckerV2, CatchesCarriedObjectBehindThePushedOne) {
+  // can2 at (0.09, 0.07), r = 0.02: 0.0707 m from can1, 0.01 behind it; it
+  // would still end outside (rear -0.03 moves 0.43: centre (0.52, 0.07)).
+  const json scenario = group_scenario({object("can1", 0.1, 0.0, 0.035), object("can2", 0.09, 0.07, 0.02)});
+  const auto messages = check_plan(scenario, plan_v2({can1_group_push({"can2"})}));
+  ASSERT_EQ(messages.size(), 1u) << joined(messages);
+  EXPECT_EQ(messages[0], "push 0 (can1): carried can2 is not ahead of the pushed object: along -0.01 m");
+}
+
+TEST(PlanCheckerV2, CatchesCarriedObjectThatWouldNotEndOutside) {
+  const json scenario = oblique_scenario(object("boxQ", 0.25, 0.0, 0.03));
+  const auto messages = check_plan(scenario, plan_v2({oblique_group_push("boxQ")}));
+  ASSERT_EQ(messages.size(), 1u) << joined(messages);
+  EXPECT_EQ(messages[0],
+            "push 0 (boxP): carried boxQ ends at (0.501, 0.18825), not fully outside the territory: gap -0.029 m");
+}
+
+TEST(PlanCheckerV2, CatchesAnUncarriedObjectInAGroupCorridor) {
+  // can4 at (0.3, 0.1), r = 0.03, lies in the corridor (0.11 to each side)
+  // but not in the band (0.1 > 0.08), and is not carried.
+  json objects = group_cans();
+  objects.push_back(object("can4", 0.3, 0.1, 0.03));
+  const json plan = plan_v2({can1_group_push()}, "impossible", {remaining_entry("can4", "no_clear_corridor")});
+  const auto messages = check_plan(group_scenario(objects), plan);
+  ASSERT_EQ(messages.size(), 1u) << joined(messages);
+  EXPECT_EQ(messages[0], "push 0 (can1): corridor meets can4: gap -0.03 m");
+}
+
+TEST(PlanCheckerV2, CarriedObjectsInTheCorridorNeedAGroupPush) {
+  json plan = plan_v2({can1_group_push()}, "impossible",
+                      {remaining_entry("can2", "no_path"), remaining_entry("can3", "no_path")});
+  plan["pushes"][0].erase("carried");
+  plan["pushes"][0]["kind"] = "out";
+  const auto messages = check_plan(group_scenario(), plan);
+  EXPECT_TRUE(HasMessage(messages, "push 0 (can1): corridor meets can2: gap -0.035 m"));
+  EXPECT_TRUE(HasMessage(messages, "push 0 (can1): corridor meets can3: gap -0.03 m"));
+  EXPECT_EQ(messages.size(), 2u) << joined(messages);
+}
+
+TEST(PlanCheckerV2, GroupPushTakesTheCarriedObjectsOffTheTerritory) {
+  const json scenario = group_scenario();
+  json later = out_push(push("can2", 0.0, 0.0, {0.055, 0.03}, 0.3, 0.22, {{0.39, 0.0}, {0.055, 0.03}}, {0.535, 0.03},
+                             {0.39, 0.03}));
+  const auto messages = check_plan(scenario, plan_v2({can1_group_push(), later}));
+  EXPECT_TRUE(HasMessage(messages, "push 1 (can2): object was already pushed out"));
+  EXPECT_TRUE(HasMessage(check_plan(scenario, plan_v2({can1_group_push({"can2"})})),
+                         "plan: outcome 'cleared' but 1 objects remain: can3"));
+}
+
+TEST(PlanCheckerV2, CatchesCarriedIdsThatAreNotOtherObjectsOnTheTerritory) {
+  const json scenario = group_scenario();
+  EXPECT_TRUE(HasMessage(check_plan(scenario, plan_v2({can1_group_push({"can2", "can3", "ghost"})})),
+                         "push 0 (can1): carried ghost: unknown object"));
+  EXPECT_TRUE(HasMessage(check_plan(scenario, plan_v2({can1_group_push({"can2", "can3", "can1"})})),
+                         "push 0 (can1): carried lists the pushed object itself"));
+  EXPECT_TRUE(HasMessage(check_plan(scenario, plan_v2({can1_group_push({"can2", "can3", "can2"})})),
+                         "push 0 (can1): carried lists can2 twice"));
+}
+
+// ------------------------------------------------ version 2: relocations
+
+TEST(PlanCheckerV2, CatchesRelocationFinalDiscOutside) {
+  // d = 0.48: the disc at (-0.2, 0.48) reaches 0.015 m past the top edge.
+  const json plan = plan_v2({can1_relocation(0.48, {-0.2, 0.335})}, "impossible", {remaining_entry("can1", "no_path")});
+  const auto messages = check_plan(square_scenario(relocated_can()), plan);
+  ASSERT_EQ(messages.size(), 1u) << joined(messages);
+  EXPECT_EQ(messages[0], "push 0 (can1): relocation final disc leaves the territory: margin -0.015 m");
+}
+
+TEST(PlanCheckerV2, CatchesRelocationFinalDiscOverlappingAnotherObject) {
+  // can2 at (-0.2, 0.3) is 0.015 m beyond the corridor's end, but 0.05 m
+  // from the final centre (-0.2, 0.25), where the discs need 0.07.
+  const json scenario = square_scenario({object("can1", -0.2, 0.0, 0.035), object("can2", -0.2, 0.3, 0.035)});
+  const json plan = plan_v2({can1_relocation()}, "impossible",
+                            {remaining_entry("can1", "no_clear_corridor"), remaining_entry("can2", "no_path")});
+  const auto messages = check_plan(scenario, plan);
+  ASSERT_EQ(messages.size(), 1u) << joined(messages);
+  EXPECT_EQ(messages[0], "push 0 (can1): relocation final disc meets can2: gap -0.02 m");
+}
+
+TEST(PlanCheckerV2, CatchesRelocationCorridorBlocked) {
+  // can2 at (-0.1, 0.15) is 0.1 m off the axis, inside the 0.11 m half-width.
+  const json scenario = square_scenario({object("can1", -0.2, 0.0, 0.035), object("can2", -0.1, 0.15, 0.035)});
+  const json plan = plan_v2({can1_relocation()}, "impossible",
+                            {remaining_entry("can1", "no_clear_corridor"), remaining_entry("can2", "no_path")});
+  const auto messages = check_plan(scenario, plan);
+  ASSERT_EQ(messages.size(), 1u) << joined(messages);
+  EXPECT_EQ(messages[0], "push 0 (can1): corridor meets can2: gap -0.035 m");
+}
+
+TEST(PlanCheckerV2, RelocationCorridorEndsAtTheDistance) {
+  // can2 at (-0.2, 0.4) would block a push out of can1 upwards, but not a
+  // move of 0.25 m: the corridor ends 0.15 m before it, the final disc 0.08.
+  const json scenario = square_scenario({object("can1", -0.2, 0.0, 0.035), object("can2", -0.2, 0.4, 0.035)});
+  const json plan = plan_v2({can1_relocation()}, "impossible",
+                            {remaining_entry("can1", "no_clear_corridor"), remaining_entry("can2", "no_path")});
+  EXPECT_TRUE(IsValid(check_plan(scenario, plan)));
+}
+
+TEST(PlanCheckerV2, LaterPushesSeeTheRelocatedObjectWhereItWasLeft) {
+  // Moved only 0.1 m down, can2 at (0.35, -0.1) still lies in can1's
+  // corridor, and the robot ended at (0.35, 0.045).
+  const json relocation_push = can2_relocation(0.1);
+  const json plan =
+      plan_v2({relocation_push, unblocked_can1_out()}, "impossible", {remaining_entry("can2", "no_path")});
+  const auto messages = check_plan(unblocking_scenario(), plan);
+  EXPECT_TRUE(HasMessage(messages, "push 1 (can1): corridor meets can2: gap -0.035 m"));
+  EXPECT_TRUE(HasMessage(messages,
+                         "push 1 (can1): path starts at (0.35, -0.055), not at the robot position (0.35, 0.045)"));
+}
+
+TEST(PlanCheckerV2, CatchesRobotFinalManeuverAreaOutside) {
+  // At (-0.2, -0.4) the robot's F_MR reaches 0.01 m past the bottom edge;
+  // its circumscribed circle (0.099247 m) is still inside.
+  const json plan = plan_v2({can1_relocation(0.25, {-0.2, -0.4}), relocated_can1_out({{-0.2, -0.4}, {-0.2, 0.105}})});
+  const auto messages = check_plan(square_scenario(relocated_can()), plan);
+  ASSERT_EQ(messages.size(), 1u) << joined(messages);
+  EXPECT_EQ(messages[0], "push 0 (can1): F_MR at robot_final leaves the territory: margin -0.01 m");
+}
+
+TEST(PlanCheckerV2, CatchesRelocationRobotFinalOffTheAxisOrAhead) {
+  const json scenario = square_scenario(relocated_can());
+  EXPECT_TRUE(HasMessage(check_plan(scenario, plan_v2({can1_relocation(0.25, {-0.19, 0.105})}, "impossible",
+                                                      {remaining_entry("can1", "no_path")})),
+                         "push 0 (can1): robot_final (-0.19, 0.105) is off the axis by 0.01 m"));
+  EXPECT_TRUE(HasMessage(check_plan(scenario, plan_v2({can1_relocation(0.25, {-0.2, 0.3})}, "impossible",
+                                                      {remaining_entry("can1", "no_path")})),
+                         "push 0 (can1): robot_final (-0.2, 0.3) is not behind object_final along the push"));
+}
+
+TEST(PlanCheckerV2, CatchesCorridorLengthOtherThanTheDistance) {
+  json plan = plan_v2({can1_relocation(), relocated_can1_out()});
+  plan["pushes"][0]["corridor"]["length"] = 0.3;
+  const auto messages = check_plan(square_scenario(relocated_can()), plan);
+  ASSERT_EQ(messages.size(), 1u) << joined(messages);
+  EXPECT_EQ(messages[0], "push 0 (can1): corridor length 0.3 m, expected the distance 0.25 m");
+}
+
+TEST(PlanCheckerV2, CatchesObjectFinalOtherThanTheDistanceAlongThePush) {
+  json plan = plan_v2({can1_relocation(), relocated_can1_out()});
+  plan["pushes"][0]["distance"] = 0.3;
+  plan["pushes"][0]["corridor"]["length"] = 0.3;
+  const auto messages = check_plan(square_scenario(relocated_can()), plan);
+  ASSERT_EQ(messages.size(), 1u) << joined(messages);
+  EXPECT_EQ(messages[0], "push 0 (can1): object_final (-0.2, 0.25) is 0.05 m from c + d u = (-0.2, 0.3)");
+}
+
+TEST(PlanCheckerV2, ChecksTheRelocationsStartPlaceAndPath) {
+  json plan = plan_v2({can1_relocation(), relocated_can1_out()});
+  plan["pushes"][0]["start"] = {-0.2, -0.14};
+  plan["pushes"][0]["path"] = {{0.0, 0.0}, {-0.2, -0.14}};
+  const auto messages = check_plan(square_scenario(relocated_can()), plan);
+  EXPECT_TRUE(HasMessage(messages,
+                         "push 0 (can1): start (-0.2, -0.14) is 0.005 m from c - u(r + R_MR) = (-0.2, -0.145)"));
+  EXPECT_TRUE(HasMessage(messages, "push 0 (can1): path segment 0 meets can1"));
+}
+
+// ------------------------------------------------ version 2: kinds and keys
+
+TEST(PlanCheckerV2, CatchesCarriedOnAPushThatIsNoGroupPush) {
+  json plan = plan_v2({can1_relocation(), relocated_can1_out()});
+  plan["pushes"][0]["carried"] = {"can2"};
+  plan["pushes"][1]["carried"] = {"can2"};
+  const auto messages = check_plan(square_scenario(relocated_can()), plan);
+  EXPECT_TRUE(HasMessage(messages, "push 0 (can1): carried is only for group pushes, not 'relocate'"));
+  EXPECT_TRUE(HasMessage(messages, "push 1 (can1): carried is only for group pushes, not 'out'"));
+  EXPECT_EQ(messages.size(), 2u) << joined(messages);
+}
+
+TEST(PlanCheckerV2, CatchesGroupPushWithoutCarriedObjects) {
+  json plan = plan_v2({can1_group_push()});
+  plan["pushes"][0].erase("carried");
+  EXPECT_TRUE(HasMessage(check_plan(group_scenario(), plan), "push 0 (can1): carried is missing"));
+  plan["pushes"][0]["carried"] = json::array();
+  EXPECT_TRUE(HasMessage(check_plan(group_scenario(), plan), "push 0 (can1): carried is empty"));
+  plan["pushes"][0]["carried"] = "can2";
+  EXPECT_TRUE(HasMessage(check_plan(group_scenario(), plan), "push 0 (can1): carried is not an array"));
+  plan["pushes"][0]["carried"] = {"can2", 3};
+  EXPECT_TRUE(HasMessage(check_plan(group_scenario(), plan), "push 0 (can1): carried[1] is not a string"));
+}
+
+TEST(PlanCheckerV2, CatchesDistanceOnAPushThatIsNoRelocation) {
+  json plan = plan_v2({can1_group_push()});
+  plan["pushes"][0]["distance"] = 0.2;
+  const auto messages = check_plan(group_scenario(), plan);
+  ASSERT_EQ(messages.size(), 1u) << joined(messages);
+  EXPECT_EQ(messages[0], "push 0 (can1): distance is only for relocate pushes, not 'group'");
+}
+
+TEST(PlanCheckerV2, CatchesRelocationWithoutAPositiveDistance) {
+  json plan = plan_v2({can1_relocation(), relocated_can1_out()});
+  plan["pushes"][0].erase("distance");
+  EXPECT_TRUE(HasMessage(check_plan(square_scenario(relocated_can()), plan), "push 0 (can1): distance is missing"));
+  plan["pushes"][0]["distance"] = -0.25;
+  EXPECT_TRUE(HasMessage(check_plan(square_scenario(relocated_can()), plan),
+                         "push 0 (can1): distance -0.25 m is not positive"));
+  plan["pushes"][0]["distance"] = 0;
+  EXPECT_TRUE(HasMessage(check_plan(square_scenario(relocated_can()), plan),
+                         "push 0 (can1): distance 0 m is not positive"));
+  plan["pushes"][0]["distance"] = std::numeric_limits<double>::infinity();
+  EXPECT_TRUE(HasMessage(check_plan(square_scenario(relocated_can()), plan), "push 0 (can1): distance is not finite"));
+}
+
+TEST(PlanCheckerV2, UnreadableRelocationLeavesItsObjectOnTheTerritory) {
+  json plan = plan_v2({can1_relocation()}, "impossible", {remaining_entry("can1", "no_path")});
+  plan["pushes"][0].erase("distance");
+  const auto messages = check_plan(square_scenario(relocated_can()), plan);
+  ASSERT_EQ(messages.size(), 1u) << joined(messages);
+  EXPECT_EQ(messages[0], "push 0 (can1): distance is missing");
+}
+
+TEST(PlanCheckerV2, CatchesUnknownOrMissingKind) {
+  json plan = plan_v2({can1_group_push()});
+  plan["pushes"][0]["kind"] = "shove";
+  EXPECT_TRUE(HasMessage(check_plan(group_scenario(), plan), "push 0 (can1): unknown kind 'shove'"));
+  plan["pushes"][0].erase("kind");
+  EXPECT_TRUE(HasMessage(check_plan(group_scenario(), plan), "push 0 (can1): kind is missing"));
+  plan["pushes"][0]["kind"] = 1;
+  EXPECT_TRUE(HasMessage(check_plan(group_scenario(), plan), "push 0 (can1): kind is not a string"));
+}
+
+TEST(PlanCheckerV2, VersionOneKnowsNoKindCarriedOrDistance) {
+  json plan = one_object_circle_plan();
+  plan["pushes"][0]["kind"] = "out";
+  const auto messages = check_plan(circle_scenario({circle_can1()}), plan);
+  ASSERT_EQ(messages.size(), 1u) << joined(messages);
+  EXPECT_EQ(messages[0], "push 0 (can1): unknown key 'kind' in version 1");
+  plan["pushes"][0]["carried"] = {"can2"};
+  plan["pushes"][0]["distance"] = 0.1;
+  const auto more = check_plan(circle_scenario({circle_can1()}), plan);
+  EXPECT_TRUE(HasMessage(more, "push 0 (can1): unknown key 'carried' in version 1"));
+  EXPECT_TRUE(HasMessage(more, "push 0 (can1): unknown key 'distance' in version 1"));
+  EXPECT_EQ(more.size(), 3u) << joined(more);
+}
+
+TEST(PlanCheckerV2, ExtendedAlgorithmNeedsVersionTwo) {
+  json plan = one_object_circle_plan();
+  plan["algorithm"] = "extended";
+  const auto messages = check_plan(circle_scenario({circle_can1()}), plan);
+  ASSERT_EQ(messages.size(), 1u) << joined(messages);
+  EXPECT_EQ(messages[0], "plan: unknown algorithm 'extended'");
+}
+
+TEST(PlanCheckerV2, VersionTwoPlansTooReportNonFiniteStats) {
+  json plan = plan_v2({can1_group_push()});
+  plan["stats"]["search_nodes"] = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_TRUE(HasMessage(check_plan(group_scenario(), plan), "plan: stats/search_nodes is not finite"));
 }
 
 }  // namespace

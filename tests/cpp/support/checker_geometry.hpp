@@ -41,6 +41,10 @@ inline Point left_normal(Point u) { return {-u.y, u.x}; }
 /// `angle` wrapped to [-pi, pi] [rad].
 inline double wrap_angle(double angle) { return std::remainder(angle, 2.0 * kPi); }
 
+/// Coordinate of `p` along the axis through `c` with unit direction `u`:
+/// positive ahead of `c` [m].
+inline double along_axis(Point p, Point c, Point u) { return dot(p - c, u); }
+
 /// Distance of `p` from the axis through `c` along `u` [m].
 inline double axis_offset(Point p, Point c, Point u) { return std::abs(dot(p - c, left_normal(u))); }
 

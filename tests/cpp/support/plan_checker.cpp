@@ -18,6 +18,7 @@
 namespace terraclean::test {
 namespace {
 
+using checker::along_axis;
 using checker::axis_offset;
 using checker::distance;
 using checker::distance_to_corridor;
@@ -236,8 +237,42 @@ std::optional<Scenario> read_scenario(const Json& json, Messages& out) {
 
 // ---------------------------------------------------------------- the plan
 
+/// The kinds of push of plan format version 2. Every push of version 1 is an
+/// out push.
+enum class PushKind {
+  out,       ///< Pushes the object out of the territory.
+  group,     ///< An out push whose robot front carries other objects out too.
+  relocate,  ///< Moves the object a chosen distance and leaves it inside.
+};
+
+std::optional<PushKind> kind_named(const std::string& name) {
+  if (name == "out") {
+    return PushKind::out;
+  }
+  if (name == "group") {
+    return PushKind::group;
+  }
+  if (name == "relocate") {
+    return PushKind::relocate;
+  }
+  return std::nullopt;
+}
+
+std::string kind_name(PushKind kind) {
+  switch (kind) {
+    case PushKind::group:
+      return "group";
+    case PushKind::relocate:
+      return "relocate";
+    case PushKind::out:
+      break;
+  }
+  return "out";
+}
+
 /// One entry of `pushes`, read and checked for shape.
 struct PushRecord {
+  PushKind kind = PushKind::out;
   double direction = 0.0;  ///< Heading of u [rad].
   double rotation = 0.0;   ///< Signed angle from the minimal corridor [rad].
   Point start;             ///< Start place S [m].
@@ -246,6 +281,8 @@ struct PushRecord {
   std::vector<Point> path;       ///< Robot path to S [m].
   Point object_final;            ///< [m]
   Point robot_final;             ///< [m]
+  std::vector<std::string> carried;  ///< Group pushes: the objects that leave with the pushed one.
+  double distance = 0.0;             ///< Relocations: the object's travel d along u [m].
 };
 
 std::optional<std::vector<Point>> read_path(const Json* value, const std::string& what, Messages& out) {
@@ -268,8 +305,9 @@ std::optional<std::vector<Point>> read_path(const Json* value, const std::string
   return path;
 }
 
-/// Reads every field of `push`; nothing if any is missing or malformed.
-std::optional<PushRecord> read_push(const Json& push, const std::string& prefix, Messages& out) {
+/// The fields every push has, in either version; nothing if any is missing
+/// or malformed.
+std::optional<PushRecord> read_common_fields(const Json& push, const std::string& prefix, Messages& out) {
   const auto direction = read_number(member(push, "direction"), prefix + ": direction", out);
   const auto rotation = read_number(member(push, "rotation"), prefix + ": rotation", out);
   const auto start = read_point(member(push, "start"), prefix + ": start", out);
@@ -282,7 +320,116 @@ std::optional<PushRecord> read_push(const Json& push, const std::string& prefix,
   if (!direction || !rotation || !start || !length || !width || !path || !object_final || !robot_final) {
     return std::nullopt;
   }
-  return PushRecord{*direction, *rotation, *start, *length, *width, *path, *object_final, *robot_final};
+  return PushRecord{PushKind::out, *direction, *rotation, *start, *length, *width, *path, *object_final,
+                    *robot_final, {}, 0.0};
+}
+
+/// The push's kind: every version 1 push is an out push, and the keys that
+/// version 2 added are unknown keys there. Nothing when a version 2 push
+/// names no known kind.
+std::optional<PushKind> read_kind(const Json& push, int version, const std::string& prefix, Messages& out) {
+  if (version == 1) {
+    for (const char* key : {"kind", "carried", "distance"}) {
+      if (member(push, key) != nullptr) {
+        out.push_back(prefix + ": unknown key '" + key + "' in version 1");
+      }
+    }
+    return PushKind::out;
+  }
+  const auto name = read_string(member(push, "kind"), prefix + ": kind", out);
+  if (!name) {
+    return std::nullopt;
+  }
+  const auto kind = kind_named(*name);
+  if (!kind) {
+    out.push_back(prefix + ": unknown kind '" + *name + "'");
+  }
+  return kind;
+}
+
+/// A group push's `carried`: a non-empty array of distinct ids.
+std::optional<std::vector<std::string>> read_carried(const Json* value, const std::string& prefix, Messages& out) {
+  const std::string what = prefix + ": carried";
+  if (value == nullptr) {
+    out.push_back(what + " is missing");
+    return std::nullopt;
+  }
+  if (!value->is_array()) {
+    out.push_back(what + " is not an array");
+    return std::nullopt;
+  }
+  if (value->empty()) {
+    out.push_back(what + " is empty");
+    return std::nullopt;
+  }
+  std::vector<std::string> ids;
+  for (std::size_t k = 0; k < value->size(); ++k) {
+    const auto id = read_string(&(*value)[k], what + "[" + std::to_string(k) + "]", out);
+    if (!id) {
+      return std::nullopt;
+    }
+    if (std::find(ids.begin(), ids.end(), *id) != ids.end()) {
+      out.push_back(what + " lists " + *id + " twice");
+      return std::nullopt;
+    }
+    ids.push_back(*id);
+  }
+  return ids;
+}
+
+/// A relocation's `distance` d: finite and positive [m].
+std::optional<double> read_distance(const Json* value, const std::string& prefix, Messages& out) {
+  const auto d = read_number(value, prefix + ": distance", out);
+  if (d && *d <= 0.0) {
+    out.push_back(prefix + ": distance " + number_text(*d) + " m is not positive");
+    return std::nullopt;
+  }
+  return d;
+}
+
+/// Reads into `record` the fields of its kind, `carried` and `distance`, and
+/// reports either on a push of another kind. False when one that the kind
+/// needs is missing or malformed.
+bool read_kind_fields(const Json& push, const std::string& prefix, PushRecord& record, Messages& out) {
+  const Json* carried = member(push, "carried");
+  const Json* travel = member(push, "distance");
+  bool readable = true;
+  if (record.kind == PushKind::group) {
+    const auto ids = read_carried(carried, prefix, out);
+    readable = readable && ids.has_value();
+    record.carried = ids.value_or(std::vector<std::string>{});
+  } else if (carried != nullptr) {
+    out.push_back(prefix + ": carried is only for group pushes, not '" + kind_name(record.kind) + "'");
+  }
+  if (record.kind == PushKind::relocate) {
+    const auto d = read_distance(travel, prefix, out);
+    readable = readable && d.has_value();
+    record.distance = d.value_or(0.0);
+  } else if (travel != nullptr) {
+    out.push_back(prefix + ": distance is only for relocate pushes, not '" + kind_name(record.kind) + "'");
+  }
+  return readable;
+}
+
+/// Reads every field of `push`, of kind `kind` (nothing when unknown) in a
+/// plan of format `version`; nothing if any is missing or malformed.
+std::optional<PushRecord> read_push(const Json& push, int version, std::optional<PushKind> kind,
+                                    const std::string& prefix, Messages& out) {
+  auto record = read_common_fields(push, prefix, out);
+  if (!kind) {
+    return std::nullopt;
+  }
+  PushRecord fields;
+  fields.kind = *kind;
+  // Version 1 has reported the keys of version 2 as unknown already.
+  const bool readable = version == 1 || read_kind_fields(push, prefix, fields, out);
+  if (!record || !readable) {
+    return std::nullopt;
+  }
+  record->kind = fields.kind;
+  record->carried = std::move(fields.carried);
+  record->distance = fields.distance;
+  return record;
 }
 
 // ---------------------------------------------------------------- the checks of one push
@@ -292,31 +439,52 @@ std::optional<PushRecord> read_push(const Json& push, const std::string& prefix,
 struct PushContext {
   const Scenario& scenario;
   const Object& object;
-  std::vector<const Object*> others;  ///< Remaining objects but the pushed one.
-  std::string prefix;                 ///< "push i (id)".
+  std::vector<const Object*> others;   ///< Remaining objects but the pushed one.
+  std::vector<const Object*> carried;  ///< Group pushes: those of `others` that leave with it.
+  std::string prefix;                  ///< "push i (id)".
 };
 
-/// Condition 1, and the corridor's stated size.
-void check_corridor(const PushContext& context, const PushRecord& push, Messages& out) {
-  const Object& object = context.object;
-  const Point u = heading_vector(push.direction);
-  const double width = std::max(2.0 * object.radius, 2.0 * context.scenario.maneuver_radius);
-  const double length = context.scenario.territory.exit_distance(object.position, u);
+/// The corridor's width w = max(2 r, 2 R_MR) [m].
+double corridor_width(const PushContext& context) {
+  return std::max(2.0 * context.object.radius, 2.0 * context.scenario.maneuver_radius);
+}
+
+/// The corridor's stated width, the same for every kind.
+void check_corridor_width(const PushContext& context, const PushRecord& push, Messages& out) {
+  const double width = corridor_width(context);
   if (std::abs(push.corridor_width - width) > kWidthTolerance) {
     out.push_back(context.prefix + ": corridor width " + number_text(push.corridor_width) +
                   " m, expected max(2r, 2R_MR) = " + number_text(width) + " m");
   }
-  if (std::abs(push.corridor_length - length) > kLengthTolerance) {
-    out.push_back(context.prefix + ": corridor length " + number_text(push.corridor_length) + " m, expected " +
-                  number_text(length) + " m to the boundary");
-  }
-  for (const Object* other : context.others) {
-    const double gap =
-        distance_to_corridor(other->position, object.position, u, length, 0.5 * width) - other->radius;
+}
+
+/// Condition 1 proper: the corridor rectangle, `length` from the centre along
+/// the push, meets none of `obstacles`.
+void check_corridor_clear(const PushContext& context, const PushRecord& push, double length,
+                          const std::vector<const Object*>& obstacles, Messages& out) {
+  const Object& object = context.object;
+  const Point u = heading_vector(push.direction);
+  const double half_width = 0.5 * corridor_width(context);
+  for (const Object* other : obstacles) {
+    const double gap = distance_to_corridor(other->position, object.position, u, length, half_width) - other->radius;
     if (gap < -kContactTolerance) {
       out.push_back(context.prefix + ": corridor meets " + other->id + ": gap " + number_text(gap) + " m");
     }
   }
+}
+
+/// Condition 1 of a push out, and the corridor's stated size: it runs to the
+/// boundary and meets none of `obstacles`.
+void check_corridor_out(const PushContext& context, const PushRecord& push,
+                        const std::vector<const Object*>& obstacles, Messages& out) {
+  const double length =
+      context.scenario.territory.exit_distance(context.object.position, heading_vector(push.direction));
+  check_corridor_width(context, push, out);
+  if (std::abs(push.corridor_length - length) > kLengthTolerance) {
+    out.push_back(context.prefix + ": corridor length " + number_text(push.corridor_length) + " m, expected " +
+                  number_text(length) + " m to the boundary");
+  }
+  check_corridor_clear(context, push, length, obstacles, out);
 }
 
 /// `rotation` against the minimal corridor.
@@ -403,16 +571,22 @@ void check_path(const PushContext& context, const PushRecord& push, std::optiona
   }
 }
 
-/// The pushed object's final position.
+/// `point`, a final position named `what`, lies on the corridor axis.
+void check_on_axis(const PushContext& context, const PushRecord& push, const char* what, Point point,
+                   Messages& out) {
+  const double offset = axis_offset(point, context.object.position, heading_vector(push.direction));
+  if (offset > kAxisTolerance) {
+    out.push_back(context.prefix + ": " + what + " " + point_text(point) + " is off the axis by " +
+                  number_text(offset) + " m");
+  }
+}
+
+/// The pushed object's final position, out of the territory.
 void check_object_final(const PushContext& context, const PushRecord& push, Messages& out) {
   const Object& object = context.object;
   const Point u = heading_vector(push.direction);
-  const double offset = axis_offset(push.object_final, object.position, u);
-  if (offset > kAxisTolerance) {
-    out.push_back(context.prefix + ": object_final " + point_text(push.object_final) + " is off the axis by " +
-                  number_text(offset) + " m");
-  }
-  if (dot(push.object_final - object.position, u) <= 0.0) {
+  check_on_axis(context, push, "object_final", push.object_final, out);
+  if (along_axis(push.object_final, object.position, u) <= 0.0) {
     out.push_back(context.prefix + ": object_final " + point_text(push.object_final) +
                   " is not ahead of the object along the push");
   }
@@ -423,14 +597,9 @@ void check_object_final(const PushContext& context, const PushRecord& push, Mess
   }
 }
 
-/// The robot's final position.
+/// The robot's final position after a push out.
 void check_robot_final(const PushContext& context, const PushRecord& push, Messages& out) {
-  const Point u = heading_vector(push.direction);
-  const double offset = axis_offset(push.robot_final, context.object.position, u);
-  if (offset > kAxisTolerance) {
-    out.push_back(context.prefix + ": robot_final " + point_text(push.robot_final) + " is off the axis by " +
-                  number_text(offset) + " m");
-  }
+  check_on_axis(context, push, "robot_final", push.robot_final, out);
   const double depth = context.scenario.territory.signed_distance(push.robot_final);
   const double margin = -depth - context.scenario.robot_circumradius;
   if (depth > kContactTolerance) {
@@ -442,11 +611,144 @@ void check_robot_final(const PushContext& context, const PushRecord& push, Messa
   }
 }
 
+/// What an out push and a group push share: Conditions 1-3, with the
+/// corridor clear of `corridor_obstacles`, and the final positions.
+void check_push_out(const PushContext& context, const PushRecord& push, std::optional<Point> robot,
+                    const std::vector<const Object*>& corridor_obstacles, Messages& out) {
+  check_corridor_out(context, push, corridor_obstacles, out);
+  check_rotation(context, push, out);
+  check_start_place(context, push, out);
+  check_path(context, push, robot, out);
+  check_object_final(context, push, out);
+  check_robot_final(context, push, out);
+}
+
+// ---------------------------------------------------------------- group pushes
+
+/// Each carried object lies ahead of the pushed one, its whole disc within
+/// the robot's front band: at most R_MR - r_j from the axis.
+void check_carried_in_band(const PushContext& context, const PushRecord& push, Messages& out) {
+  const Point c = context.object.position;
+  const Point u = heading_vector(push.direction);
+  const double r_mr = context.scenario.maneuver_radius;
+  for (const Object* carried : context.carried) {
+    const double ahead = along_axis(carried->position, c, u);
+    if (ahead <= 0.0) {
+      out.push_back(context.prefix + ": carried " + carried->id + " is not ahead of the pushed object: along " +
+                    number_text(ahead) + " m");
+    }
+    const double lateral = axis_offset(carried->position, c, u);
+    const double band = r_mr - carried->radius;
+    if (lateral > band + kContactTolerance) {
+      out.push_back(context.prefix + ": carried " + carried->id + " is outside the front band: lateral " +
+                    number_text(lateral) + " m > R_MR - r = " + number_text(band) + " m");
+    }
+  }
+}
+
+/// Each carried object's final centre under the bulldozer model: the robot's
+/// flat front face ends D - r ahead of c (D the pushed object's travel), and
+/// moves every carried object whose rear is behind it until its rear is at
+/// the face. That disc must lie fully outside the territory.
+void check_carried_final(const PushContext& context, const PushRecord& push, Messages& out) {
+  const Point c = context.object.position;
+  const Point u = heading_vector(push.direction);
+  const double face = distance(push.object_final, c) - context.object.radius;
+  for (const Object* carried : context.carried) {
+    const double rear = along_axis(carried->position, c, u) - carried->radius;
+    const Point final_centre = carried->position + std::max(0.0, face - rear) * u;
+    const double gap = context.scenario.territory.signed_distance(final_centre) - carried->radius;
+    if (gap < -kContactTolerance) {
+      out.push_back(context.prefix + ": carried " + carried->id + " ends at " + point_text(final_centre) +
+                    ", not fully outside the territory: gap " + number_text(gap) + " m");
+    }
+  }
+}
+
+/// A group push: an out push whose corridor may hold the carried objects,
+/// which must sit in the front band and end outside too.
+void check_group_push(const PushContext& context, const PushRecord& push, std::optional<Point> robot,
+                      Messages& out) {
+  std::vector<const Object*> uncarried;
+  for (const Object* other : context.others) {
+    if (std::find(context.carried.begin(), context.carried.end(), other) == context.carried.end()) {
+      uncarried.push_back(other);
+    }
+  }
+  check_carried_in_band(context, push, out);
+  check_push_out(context, push, robot, uncarried, out);
+  check_carried_final(context, push, out);
+}
+
+// ---------------------------------------------------------------- relocations
+
+/// A relocation's corridor: `length` is the distance d, and the rectangle
+/// from c to c + d u meets no other remaining object.
+void check_relocation_corridor(const PushContext& context, const PushRecord& push, Messages& out) {
+  check_corridor_width(context, push, out);
+  if (std::abs(push.corridor_length - push.distance) > kLengthTolerance) {
+    out.push_back(context.prefix + ": corridor length " + number_text(push.corridor_length) +
+                  " m, expected the distance " + number_text(push.distance) + " m");
+  }
+  check_corridor_clear(context, push, push.distance, context.others, out);
+}
+
+/// The relocated object's final place: c + d u, its disc inside the territory
+/// and clear of the other objects.
+void check_relocation_final(const PushContext& context, const PushRecord& push, Messages& out) {
+  const Object& object = context.object;
+  const Point expected = object.position + push.distance * heading_vector(push.direction);
+  const double offset = distance(push.object_final, expected);
+  if (offset > kLengthTolerance) {
+    out.push_back(context.prefix + ": object_final " + point_text(push.object_final) + " is " +
+                  number_text(offset) + " m from c + d u = " + point_text(expected));
+  }
+  const double margin = -context.scenario.territory.signed_distance(push.object_final) - object.radius;
+  if (margin < -kContactTolerance) {
+    out.push_back(context.prefix + ": relocation final disc leaves the territory: margin " + number_text(margin) +
+                  " m");
+  }
+  for (const Object* other : context.others) {
+    const double gap = distance(push.object_final, other->position) - (other->radius + object.radius);
+    if (gap < -kContactTolerance) {
+      out.push_back(context.prefix + ": relocation final disc meets " + other->id + ": gap " + number_text(gap) +
+                    " m");
+    }
+  }
+}
+
+/// The robot after a relocation: on the axis, behind the object, and free to
+/// manoeuvre there (F_MR inside).
+void check_relocation_robot_final(const PushContext& context, const PushRecord& push, Messages& out) {
+  check_on_axis(context, push, "robot_final", push.robot_final, out);
+  if (along_axis(push.robot_final, push.object_final, heading_vector(push.direction)) >= 0.0) {
+    out.push_back(context.prefix + ": robot_final " + point_text(push.robot_final) +
+                  " is not behind object_final along the push");
+  }
+  const double margin =
+      -context.scenario.territory.signed_distance(push.robot_final) - context.scenario.maneuver_radius;
+  if (margin < -kContactTolerance) {
+    out.push_back(context.prefix + ": F_MR at robot_final leaves the territory: margin " + number_text(margin) +
+                  " m");
+  }
+}
+
+/// A relocation: the object moves d along u and stays inside.
+void check_relocation(const PushContext& context, const PushRecord& push, std::optional<Point> robot,
+                      Messages& out) {
+  check_relocation_corridor(context, push, out);
+  check_rotation(context, push, out);
+  check_start_place(context, push, out);
+  check_path(context, push, robot, out);
+  check_relocation_final(context, push, out);
+  check_relocation_robot_final(context, push, out);
+}
+
 // ---------------------------------------------------------------- the replay
 
 /// The state the pushes change.
 struct Replay {
-  std::vector<Object> remaining;  ///< Objects still on the territory, in file order.
+  std::vector<Object> remaining;  ///< Objects still on the territory, in file order, where they are now.
   std::set<std::string> removed;  ///< Ids pushed out so far.
   std::optional<Point> robot;     ///< Robot position; unknown after a malformed push.
 };
@@ -456,41 +758,97 @@ const Object* find_object(const std::vector<Object>& objects, const std::string&
   return found == objects.end() ? nullptr : &*found;
 }
 
-/// Checks pushes[index] and applies it to `replay`.
-void replay_push(const Scenario& scenario, const Json& json, std::size_t index, Replay& replay, Messages& out) {
+/// The objects that a group push carries, among those still on the territory.
+std::vector<const Object*> find_carried(const PushRecord& push, const std::string& pushed_id, const Replay& replay,
+                                        const std::string& prefix, Messages& out) {
+  std::vector<const Object*> carried;
+  for (const std::string& id : push.carried) {
+    const Object* object = find_object(replay.remaining, id);
+    if (id == pushed_id) {
+      out.push_back(prefix + ": carried lists the pushed object itself");
+    } else if (object == nullptr) {
+      out.push_back(prefix + ": carried " + id +
+                    (replay.removed.count(id) ? ": object was already pushed out" : ": unknown object"));
+    } else {
+      carried.push_back(object);
+    }
+  }
+  return carried;
+}
+
+/// Takes the objects `ids` off the territory.
+void remove_objects(const std::vector<std::string>& ids, Replay& replay) {
+  for (const std::string& id : ids) {
+    const auto found = std::find_if(replay.remaining.begin(), replay.remaining.end(),
+                                    [&](const Object& o) { return o.id == id; });
+    if (found != replay.remaining.end()) {
+      replay.removed.insert(id);
+      replay.remaining.erase(found);
+    }
+  }
+}
+
+/// Checks `push`, readable, of the object `object`, still on the territory.
+void check_push(const Scenario& scenario, const Object& object, const std::vector<const Object*>& carried,
+                const PushRecord& push, const Replay& replay, const std::string& prefix, Messages& out) {
+  // The territory is closed: a centre on the line itself may be pushed.
+  if (scenario.territory.signed_distance(object.position) > 1e-9) {
+    out.push_back(prefix + ": object centre " + point_text(object.position) + " is not inside the territory");
+    return;
+  }
+  PushContext context{scenario, object, {}, carried, prefix};
+  for (const Object& other : replay.remaining) {
+    if (&other != &object) {
+      context.others.push_back(&other);
+    }
+  }
+  switch (push.kind) {
+    case PushKind::out:
+      check_push_out(context, push, replay.robot, context.others, out);
+      break;
+    case PushKind::group:
+      check_group_push(context, push, replay.robot, out);
+      break;
+    case PushKind::relocate:
+      check_relocation(context, push, replay.robot, out);
+      break;
+  }
+}
+
+/// Checks pushes[index] of a plan of format `version` and applies it to
+/// `replay`: a relocation moves its object, any other push takes its object
+/// (and a group push the carried ones) off the territory.
+void replay_push(const Scenario& scenario, int version, const Json& json, std::size_t index, Replay& replay,
+                 Messages& out) {
   std::string prefix = "push " + std::to_string(index);
   const auto id = read_string(member(json, "object"), prefix + ": object", out);
   if (id) {
     prefix += " (" + *id + ")";
   }
-  const auto push = read_push(json, prefix, out);
+  const auto kind = read_kind(json, version, prefix, out);
+  const auto push = read_push(json, version, kind, prefix, out);
   const Object* object = id ? find_object(replay.remaining, *id) : nullptr;
   if (id && object == nullptr) {
     out.push_back(prefix + (replay.removed.count(*id) ? ": object was already pushed out" : ": unknown object"));
   }
-  if (push && object != nullptr) {
-    // The territory is closed: a centre on the line itself may be pushed.
-    if (scenario.territory.signed_distance(object->position) > 1e-9) {
-      out.push_back(prefix + ": object centre " + point_text(object->position) + " is not inside the territory");
-    } else {
-      PushContext context{scenario, *object, {}, prefix};
-      for (const Object& other : replay.remaining) {
-        if (&other != object) {
-          context.others.push_back(&other);
-        }
-      }
-      check_corridor(context, *push, out);
-      check_rotation(context, *push, out);
-      check_start_place(context, *push, out);
-      check_path(context, *push, replay.robot, out);
-      check_object_final(context, *push, out);
-      check_robot_final(context, *push, out);
+  std::vector<std::string> leaving;
+  if (push) {
+    const auto carried = find_carried(*push, id.value_or(""), replay, prefix, out);
+    if (object != nullptr) {
+      check_push(scenario, *object, carried, *push, replay, prefix, out);
+    }
+    for (const Object* item : carried) {
+      leaving.push_back(item->id);
     }
   }
   if (object != nullptr) {
-    replay.removed.insert(object->id);
-    replay.remaining.erase(replay.remaining.begin() + (object - replay.remaining.data()));
+    if (kind != PushKind::relocate) {
+      leaving.push_back(object->id);
+    } else if (push) {
+      replay.remaining[static_cast<std::size_t>(object - replay.remaining.data())].position = push->object_final;
+    }
   }
+  remove_objects(leaving, replay);
   replay.robot = push ? std::optional<Point>(push->robot_final) : std::nullopt;
 }
 
@@ -548,33 +906,51 @@ void check_ending(const Json& plan, const std::optional<std::string>& outcome, c
   }
 }
 
-/// Format, version, and the names of algorithm and outcome. Returns the outcome if readable.
-std::optional<std::string> check_header(const Json& plan, Messages& out) {
+/// What the header says: the outcome, if readable, and the format version
+/// the pushes are read by (1 when the version is not a known one).
+struct Header {
+  std::optional<std::string> outcome;
+  int version = 1;
+};
+
+/// Format, version 1 or 2, and the names of algorithm and outcome
+/// ("extended" is an algorithm of version 2 only).
+Header check_header(const Json& plan, Messages& out) {
+  Header header;
   if (!plan.is_object()) {
     out.push_back("plan: not a JSON object");
-    return std::nullopt;
+    return header;
   }
   const auto format = read_string(member(plan, "format"), "plan: format", out);
   if (format && *format != "terraclean-plan") {
     out.push_back("plan: format is '" + *format + "', expected 'terraclean-plan'");
   }
   const Json* version = member(plan, "version");
-  if (version == nullptr || !version->is_number_integer() || version->get<long long>() != 1) {
-    out.push_back("plan: version is " + (version ? version->dump() : std::string("missing")) + ", expected 1");
+  const bool known_version = version != nullptr && version->is_number_integer() &&
+                             (version->get<long long>() == 1 || version->get<long long>() == 2);
+  if (!known_version) {
+    out.push_back("plan: version is " + (version ? version->dump() : std::string("missing")) +
+                  ", expected 1 or 2");
+  } else {
+    header.version = static_cast<int>(version->get<long long>());
   }
   const auto algorithm = read_string(member(plan, "algorithm"), "plan: algorithm", out);
-  if (algorithm && *algorithm != "primitive" && *algorithm != "minimal" && *algorithm != "single_object") {
+  const bool known_algorithm = algorithm && (*algorithm == "primitive" || *algorithm == "minimal" ||
+                                             *algorithm == "single_object" ||
+                                             (*algorithm == "extended" && header.version == 2));
+  if (algorithm && !known_algorithm) {
     out.push_back("plan: unknown algorithm '" + *algorithm + "'");
   }
-  auto outcome = read_string(member(plan, "outcome"), "plan: outcome", out);
+  header.outcome = read_string(member(plan, "outcome"), "plan: outcome", out);
+  const auto& outcome = header.outcome;
   if (outcome && *outcome != "cleared" && *outcome != "impossible" && *outcome != "cancelled") {
     out.push_back("plan: unknown outcome '" + *outcome + "'");
-    outcome.reset();
+    header.outcome.reset();
   }
   if (const Json* stats = member(plan, "stats")) {
     check_all_finite(*stats, "plan: stats", out);
   }
-  return outcome;
+  return header;
 }
 
 }  // namespace
@@ -582,7 +958,7 @@ std::optional<std::string> check_header(const Json& plan, Messages& out) {
 std::vector<std::string> check_plan(const nlohmann::json& scenario_json, const nlohmann::json& plan) {
   Messages out;
   const auto scenario = read_scenario(scenario_json, out);
-  const auto outcome = check_header(plan, out);
+  const Header header = check_header(plan, out);
   if (!scenario) {
     return out;
   }
@@ -593,9 +969,9 @@ std::vector<std::string> check_plan(const nlohmann::json& scenario_json, const n
     return out;
   }
   for (std::size_t i = 0; i < pushes->size(); ++i) {
-    replay_push(*scenario, (*pushes)[i], i, replay, out);
+    replay_push(*scenario, header.version, (*pushes)[i], i, replay, out);
   }
-  check_ending(plan, outcome, replay, *scenario, out);
+  check_ending(plan, header.outcome, replay, *scenario, out);
   return out;
 }
 
