@@ -759,8 +759,8 @@ const Object* find_object(const std::vector<Object>& objects, const std::string&
 }
 
 /// The objects that a group push carries, among those still on the territory.
-std::vector<const Object*> find_carried(const PushRecord& push, const std::string& pushed_id, const Replay& replay,
-                                        const std::string& prefix, Messages& out) {
+std::vector<const Object*> find_carried(const PushRecord& push, const std::optional<std::string>& pushed_id,
+                                        const Replay& replay, const std::string& prefix, Messages& out) {
   std::vector<const Object*> carried;
   for (const std::string& id : push.carried) {
     const Object* object = find_object(replay.remaining, id);
@@ -833,7 +833,7 @@ void replay_push(const Scenario& scenario, int version, const Json& json, std::s
   }
   std::vector<std::string> leaving;
   if (push) {
-    const auto carried = find_carried(*push, id.value_or(""), replay, prefix, out);
+    const auto carried = find_carried(*push, id, replay, prefix, out);
     if (object != nullptr) {
       check_push(scenario, *object, carried, *push, replay, prefix, out);
     }
