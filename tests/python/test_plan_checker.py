@@ -4,7 +4,8 @@ scenarios and plans whose numbers are worked out by hand.
 Common setup: the robot has R_MR = 0.11 m and a 0.15 m x 0.13 m footprint, so
 its circumscribed radius is rho = 0.099247 m; an object of radius r has its
 start place r + R_MR behind its centre, and ends fully outside once its centre
-is r beyond the boundary.
+is r beyond the boundary. The scenarios and plans of format version 2 are the
+same as in tests/cpp/test_planning_checker.cpp, with the same messages.
 """
 
 from __future__ import annotations
@@ -476,10 +477,10 @@ def test_catches_unknown_reason():
 
 def test_catches_wrong_format_version_algorithm_and_outcome():
     plan = can1_plan()
-    plan.update(format="terraclean-run", version=2, algorithm="greedy", outcome="done")
+    plan.update(format="terraclean-run", version=3, algorithm="greedy", outcome="done")
     messages = check_plan(circle_scenario([CAN1]), plan)
     assert_has(messages, "plan: format is 'terraclean-run', expected 'terraclean-plan'")
-    assert_has(messages, "plan: version is 2, expected 1")
+    assert_has(messages, "plan: version is 3, expected 1 or 2")
     assert_has(messages, "plan: unknown algorithm 'greedy'")
     assert_has(messages, "plan: unknown outcome 'done'")
 
@@ -508,3 +509,431 @@ def test_reports_malformed_pushes_instead_of_raising():
     assert_has(messages, "push 0 (can1): path is not an array")
     assert check_plan([], "not a plan")  # type: ignore[arg-type]
     assert check_plan({}, {})
+
+
+# ---------------------------------------------------------------- format version 2
+# Plans of format version 2 are built from the same pushes, each given its kind.
+
+
+def plan_v2(pushes: list, outcome: str = "cleared", remaining: list | None = None) -> dict:
+    plan = plan_with(pushes, outcome, remaining)
+    plan.update(version=2, algorithm="extended")
+    plan["stats"].update(relocations=0, search_nodes=12, bound=None)
+    return plan
+
+
+def out_push(base: dict) -> dict:
+    return {**base, "kind": "out"}
+
+
+def group_push(base: dict, carried: list[str]) -> dict:
+    return {**base, "kind": "group", "carried": list(carried)}
+
+
+def relocation(base: dict, distance: float) -> dict:
+    return {**base, "kind": "relocate", "distance": distance}
+
+
+# A group push in the disc: can1 at (0.1, 0), r = 0.035, goes along +x (its
+# minimal corridor, 0.4 m) and carries can2 at (0.2, 0.03), r = 0.035, and can3
+# at (0.3, -0.02), r = 0.03. Both are ahead (s = 0.1, 0.2) and in the front
+# band (lateral 0.03 <= 0.11 - 0.035 = 0.075, 0.02 <= 0.08). The robot comes
+# from (-0.3, 0) to the start place (-0.045, 0) and ends at (0.39, 0), its
+# circle inside as after a push out. can1 ends at (0.535, 0): D = 0.435, so
+# the front face ends 0.4 ahead of c, on the line at x = 0.5. can2's rear
+# (s - r = 0.065) moves 0.335 to the face: its centre ends at (0.535, 0.03),
+# 0.50084 m from the centre, r beyond the line and more; can3's rear (0.17)
+# moves 0.23: centre (0.53, -0.02), 0.500377 m.
+GROUP_CANS = [obj("can1", 0.1, 0.0, 0.035), obj("can2", 0.2, 0.03, 0.035), obj("can3", 0.3, -0.02, 0.03)]
+
+
+def group_scenario(objects: list | None = None) -> dict:
+    return circle_scenario(GROUP_CANS if objects is None else objects, robot_at(-0.3, 0.0))
+
+
+def can1_group_push(carried=("can2", "can3")) -> dict:
+    base = push("can1", 0.0, 0.0, (-0.045, 0.0), 0.4, 0.22, [(-0.3, 0.0), (-0.045, 0.0)], (0.535, 0.0), (0.39, 0.0))
+    return group_push(base, list(carried))
+
+
+# A relocation and then a push out of the same object, in the square: can1 at
+# (-0.2, 0), r = 0.035, its minimal corridor to the left (0.3 m), moves up
+# (rotation -pi/2) by d = 0.25 to (-0.2, 0.25). Start place (-0.2, -0.145),
+# reached round the corner (0, -0.145) from the origin; the robot backs off to
+# r + R_MR behind the object, (-0.2, 0.105), which is the start place of the
+# push out: up, now the minimal corridor (0.25 m to the top, 0.3 m to the left).
+RELOCATED_CAN = [obj("can1", -0.2, 0.0, 0.035)]
+
+
+def can1_relocation(distance: float = 0.25, robot_final=(-0.2, 0.105)) -> dict:
+    path = [(0.0, 0.0), (0.0, -0.145), (-0.2, -0.145)]
+    base = push("can1", PI / 2, -PI / 2, (-0.2, -0.145), distance, 0.22, path, (-0.2, distance), robot_final)
+    return relocation(base, distance)
+
+
+def relocated_can1_out(path=((-0.2, 0.105), (-0.2, 0.105))) -> dict:
+    return out_push(push("can1", PI / 2, 0.0, (-0.2, 0.105), 0.25, 0.22, path, (-0.2, 0.535), (-0.2, 0.39)))
+
+
+# A relocation that unblocks another object's corridor, in the square: can2 at
+# (0.35, 0), r = 0.035, sits in can1's corridor (can1 at (0.2, 0), going
+# right). can2 moves down (rotation -pi/2 from its minimal corridor, right) by
+# 0.2 to (0.35, -0.2); its corridor, x in [0.24, 0.46], passes can1 0.005 m
+# clear. The robot comes from (0, 0.145) to the start place (0.35, 0.145) and
+# backs off to (0.35, -0.055). can1's corridor, y in [-0.11, 0.11], now passes
+# can2 0.055 m clear; the robot reaches can1's start place (0.055, 0) round it
+# from above. Then can2 goes out to the right from its new place (0.15 m),
+# reached round (0.205, 0).
+UNBLOCKING_CANS = [obj("can1", 0.2, 0.0, 0.035), obj("can2", 0.35, 0.0, 0.035)]
+
+
+def unblocking_scenario() -> dict:
+    return square_scenario(UNBLOCKING_CANS, True, robot_at(0.0, 0.145))
+
+
+def can2_relocation(distance: float = 0.2) -> dict:
+    path = [(0.0, 0.145), (0.35, 0.145)]
+    final, robot_final = (0.35, -distance), (0.35, 0.145 - distance)
+    base = push("can2", -PI / 2, -PI / 2, (0.35, 0.145), distance, 0.22, path, final, robot_final)
+    return relocation(base, distance)
+
+
+def unblocked_can1_out() -> dict:
+    path = [(0.35, -0.055), (0.35, 0.145), (0.055, 0.145), (0.055, 0.0)]
+    return out_push(push("can1", 0.0, 0.0, (0.055, 0.0), 0.3, 0.22, path, (0.535, 0.0), (0.39, 0.0)))
+
+
+def relocated_can2_out() -> dict:
+    path = [(0.39, 0.0), (0.205, 0.0), (0.205, -0.2)]
+    return out_push(push("can2", 0.0, 0.0, (0.205, -0.2), 0.15, 0.22, path, (0.535, -0.2), (0.39, -0.2)))
+
+
+# An oblique group push in the square: boxP at (0.2, -0.1), r = 0.035, goes
+# along u = (0.8, 0.6) (rotation atan2(0.6, 0.8) from its minimal corridor,
+# right), 0.375 m to the right edge; the robot stands at the start place
+# (0.084, -0.187) and ends 0.2 along the axis, at (0.36, 0.02). boxP ends at
+# (0.535, 0.15125): D = 0.41875, so the face ends 0.38375 ahead of c. A carried
+# box of r = 0.03 at s = 0.1 has its rear at 0.07 and moves 0.31375 along u,
+# by (0.251, 0.18825). On the left of the axis (lateral +0.05: centre
+# (0.25, 0)) it ends at (0.501, 0.18825), only 0.001 m beyond the right edge;
+# on the right (lateral -0.05: centre (0.31, -0.08)) it ends at
+# (0.561, 0.10825), fully outside.
+def oblique_scenario(carried: dict) -> dict:
+    return square_scenario([obj("boxP", 0.2, -0.1, 0.035), carried], True, robot_at(0.084, -0.187))
+
+
+def oblique_group_push(carried: str) -> dict:
+    direction = math.atan2(0.6, 0.8)
+    path = [(0.084, -0.187), (0.084, -0.187)]
+    base = push("boxP", direction, direction, (0.084, -0.187), 0.375, 0.22, path, (0.535, 0.15125), (0.36, 0.02))
+    return group_push(base, [carried])
+
+
+# ------------------------------------------------ version 2: valid plans
+
+
+def test_group_push_carrying_two_cans_out_of_the_disc_passes():
+    assert check_plan(group_scenario(), plan_v2([can1_group_push()])) == []
+
+
+def test_carried_object_touching_the_band_edge_passes():
+    # can2 0.075 m off the axis: its disc just reaches R_MR from it.
+    scenario = group_scenario([GROUP_CANS[0], obj("can2", 0.2, 0.075, 0.035), GROUP_CANS[2]])
+    assert check_plan(scenario, plan_v2([can1_group_push()])) == []
+
+
+def test_relocation_then_push_out_of_the_same_object_passes():
+    plan = plan_v2([can1_relocation(), relocated_can1_out()])
+    assert check_plan(square_scenario(RELOCATED_CAN), plan) == []
+
+
+def test_relocation_that_unblocks_another_objects_corridor_passes():
+    plan = plan_v2([can2_relocation(), unblocked_can1_out(), relocated_can2_out()])
+    assert check_plan(unblocking_scenario(), plan) == []
+
+
+def test_oblique_group_push_with_the_carried_box_on_the_far_side_passes():
+    scenario = oblique_scenario(obj("boxQ", 0.31, -0.08, 0.03))
+    assert check_plan(scenario, plan_v2([oblique_group_push("boxQ")])) == []
+
+
+def test_version_one_plans_read_as_version_two_with_out_pushes():
+    plan = two_box_plan()
+    plan["version"] = 2
+    plan["pushes"] = [out_push(p) for p in plan["pushes"]]
+    assert check_plan(square_scenario(TWO_BOXES), plan) == []
+
+
+@pytest.mark.parametrize("bound", [None, "depth", "nodes", "time", "relocations"])
+def test_accepts_every_bound_in_the_stats(bound):
+    plan = plan_v2([can1_group_push()])
+    plan["stats"].update(relocations=1, bound=bound)
+    assert check_plan(group_scenario(), plan) == []
+
+
+def test_does_not_modify_version_two_inputs():
+    scenario, plan = unblocking_scenario(), plan_v2([can2_relocation(), unblocked_can1_out(), relocated_can2_out()])
+    before = copy.deepcopy((scenario, plan))
+    check_plan(scenario, plan)
+    assert (scenario, plan) == before
+
+
+# ------------------------------------------------ version 2: group pushes
+
+
+def test_catches_carried_object_outside_the_front_band():
+    scenario = group_scenario([GROUP_CANS[0], obj("can2", 0.2, 0.081, 0.035), GROUP_CANS[2]])
+    assert check_plan(scenario, plan_v2([can1_group_push()])) == [
+        "push 0 (can1): carried can2 is outside the front band: lateral 0.081 m > R_MR - r = 0.075 m"
+    ]
+
+
+def test_catches_carried_object_behind_the_pushed_one():
+    # can2 at (0.09, 0.07), r = 0.02: 0.0707 m from can1, 0.01 behind it; it
+    # would still end outside (rear -0.03 moves 0.43: centre (0.52, 0.07)).
+    scenario = group_scenario([GROUP_CANS[0], obj("can2", 0.09, 0.07, 0.02)])
+    assert check_plan(scenario, plan_v2([can1_group_push(["can2"])])) == [
+        "push 0 (can1): carried can2 is not ahead of the pushed object: along -0.01 m"
+    ]
+
+
+def test_catches_carried_object_that_would_not_end_outside():
+    scenario = oblique_scenario(obj("boxQ", 0.25, 0.0, 0.03))
+    assert check_plan(scenario, plan_v2([oblique_group_push("boxQ")])) == [
+        "push 0 (boxP): carried boxQ ends at (0.501, 0.18825), not fully outside the territory: gap -0.029 m"
+    ]
+
+
+def test_catches_an_uncarried_object_in_a_group_corridor():
+    # can4 at (0.3, 0.1), r = 0.03, lies in the corridor (0.11 to each side)
+    # but not in the band (0.1 > 0.08), and is not carried.
+    scenario = group_scenario([*GROUP_CANS, obj("can4", 0.3, 0.1, 0.03)])
+    plan = plan_v2([can1_group_push()], "impossible", [left("can4", "no_clear_corridor")])
+    assert check_plan(scenario, plan) == ["push 0 (can1): corridor meets can4: gap -0.03 m"]
+
+
+def test_carried_objects_in_the_corridor_need_a_group_push():
+    plan = plan_v2([can1_group_push()], "impossible", [left("can2", "no_path"), left("can3", "no_path")])
+    del plan["pushes"][0]["carried"]
+    plan["pushes"][0]["kind"] = "out"
+    assert sorted(check_plan(group_scenario(), plan)) == [
+        "push 0 (can1): corridor meets can2: gap -0.035 m",
+        "push 0 (can1): corridor meets can3: gap -0.03 m",
+    ]
+
+
+def test_group_push_takes_the_carried_objects_off_the_territory():
+    later = out_push(
+        push("can2", 0.0, 0.0, (0.055, 0.03), 0.3, 0.22, [(0.39, 0.0), (0.055, 0.03)], (0.535, 0.03), (0.39, 0.03))
+    )
+    messages = check_plan(group_scenario(), plan_v2([can1_group_push(), later]))
+    assert_has(messages, "push 1 (can2): object was already pushed out")
+    assert_has(
+        check_plan(group_scenario(), plan_v2([can1_group_push(["can2"])])),
+        "plan: outcome 'cleared' but 1 objects remain: can3",
+    )
+
+
+@pytest.mark.parametrize(
+    ("carried", "message"),
+    [
+        (["can2", "can3", "ghost"], "push 0 (can1): carried ghost: unknown object"),
+        (["can2", "can3", "can1"], "push 0 (can1): carried lists the pushed object itself"),
+        (["can2", "can3", "can2"], "push 0 (can1): carried lists can2 twice"),
+    ],
+)
+def test_catches_carried_ids_that_are_not_other_objects_on_the_territory(carried, message):
+    assert_has(check_plan(group_scenario(), plan_v2([can1_group_push(carried)])), message)
+
+
+# ------------------------------------------------ version 2: relocations
+
+
+def test_catches_relocation_final_disc_outside():
+    # d = 0.48: the disc at (-0.2, 0.48) reaches 0.015 m past the top edge.
+    plan = plan_v2([can1_relocation(0.48, (-0.2, 0.335))], "impossible", [left("can1", "no_path")])
+    assert check_plan(square_scenario(RELOCATED_CAN), plan) == [
+        "push 0 (can1): relocation final disc leaves the territory: margin -0.015 m"
+    ]
+
+
+def test_catches_relocation_final_disc_overlapping_another_object():
+    # can2 at (-0.2, 0.3) is 0.015 m beyond the corridor's end, but 0.05 m from
+    # the final centre (-0.2, 0.25), where the discs need 0.07.
+    scenario = square_scenario([RELOCATED_CAN[0], obj("can2", -0.2, 0.3, 0.035)])
+    plan = plan_v2([can1_relocation()], "impossible", [left("can1", "no_clear_corridor"), left("can2", "no_path")])
+    assert check_plan(scenario, plan) == ["push 0 (can1): relocation final disc meets can2: gap -0.02 m"]
+
+
+def test_catches_relocation_corridor_blocked():
+    # can2 at (-0.1, 0.15) is 0.1 m off the axis, inside the 0.11 m half-width.
+    scenario = square_scenario([RELOCATED_CAN[0], obj("can2", -0.1, 0.15, 0.035)])
+    plan = plan_v2([can1_relocation()], "impossible", [left("can1", "no_clear_corridor"), left("can2", "no_path")])
+    assert check_plan(scenario, plan) == ["push 0 (can1): corridor meets can2: gap -0.035 m"]
+
+
+def test_relocation_corridor_ends_at_the_distance():
+    # can2 at (-0.2, 0.4) would block a push out of can1 upwards, but not a
+    # move of 0.25 m: the corridor ends 0.15 m before it, the final disc 0.08.
+    scenario = square_scenario([RELOCATED_CAN[0], obj("can2", -0.2, 0.4, 0.035)])
+    plan = plan_v2([can1_relocation()], "impossible", [left("can1", "no_clear_corridor"), left("can2", "no_path")])
+    assert check_plan(scenario, plan) == []
+
+
+def test_later_pushes_see_the_relocated_object_where_it_was_left():
+    # Moved only 0.1 m down, can2 at (0.35, -0.1) still lies in can1's
+    # corridor, and the robot ended at (0.35, 0.045).
+    plan = plan_v2([can2_relocation(0.1), unblocked_can1_out()], "impossible", [left("can2", "no_path")])
+    messages = check_plan(unblocking_scenario(), plan)
+    assert_has(messages, "push 1 (can1): corridor meets can2: gap -0.035 m")
+    assert_has(messages, "push 1 (can1): path starts at (0.35, -0.055), not at the robot position (0.35, 0.045)")
+
+
+def test_catches_robot_final_maneuver_area_outside():
+    # At (-0.2, -0.4) the robot's F_MR reaches 0.01 m past the bottom edge; its
+    # circumscribed circle (0.099247 m) is still inside.
+    plan = plan_v2([can1_relocation(0.25, (-0.2, -0.4)), relocated_can1_out([(-0.2, -0.4), (-0.2, 0.105)])])
+    assert check_plan(square_scenario(RELOCATED_CAN), plan) == [
+        "push 0 (can1): F_MR at robot_final leaves the territory: margin -0.01 m"
+    ]
+
+
+@pytest.mark.parametrize(
+    ("robot_final", "message"),
+    [
+        ((-0.19, 0.105), "push 0 (can1): robot_final (-0.19, 0.105) is off the axis by 0.01 m"),
+        ((-0.2, 0.3), "push 0 (can1): robot_final (-0.2, 0.3) is not behind object_final along the push"),
+    ],
+)
+def test_catches_relocation_robot_final_off_the_axis_or_ahead(robot_final, message):
+    plan = plan_v2([can1_relocation(0.25, robot_final)], "impossible", [left("can1", "no_path")])
+    assert_has(check_plan(square_scenario(RELOCATED_CAN), plan), message)
+
+
+def test_catches_corridor_length_other_than_the_distance():
+    plan = plan_v2([can1_relocation(), relocated_can1_out()])
+    plan["pushes"][0]["corridor"]["length"] = 0.3
+    assert check_plan(square_scenario(RELOCATED_CAN), plan) == [
+        "push 0 (can1): corridor length 0.3 m, expected the distance 0.25 m"
+    ]
+
+
+def test_catches_object_final_other_than_the_distance_along_the_push():
+    plan = plan_v2([can1_relocation(), relocated_can1_out()])
+    plan["pushes"][0]["distance"] = 0.3
+    plan["pushes"][0]["corridor"]["length"] = 0.3
+    assert check_plan(square_scenario(RELOCATED_CAN), plan) == [
+        "push 0 (can1): object_final (-0.2, 0.25) is 0.05 m from c + d u = (-0.2, 0.3)"
+    ]
+
+
+def test_checks_the_relocations_start_place_and_path():
+    plan = plan_v2([can1_relocation(), relocated_can1_out()])
+    plan["pushes"][0]["start"] = [-0.2, -0.14]
+    plan["pushes"][0]["path"] = [[0.0, 0.0], [-0.2, -0.14]]
+    messages = check_plan(square_scenario(RELOCATED_CAN), plan)
+    assert_has(messages, "push 0 (can1): start (-0.2, -0.14) is 0.005 m from c - u(r + R_MR) = (-0.2, -0.145)")
+    assert_has(messages, "push 0 (can1): path segment 0 meets can1")
+
+
+# ------------------------------------------------ version 2: kinds and keys
+
+
+def test_catches_carried_on_a_push_that_is_no_group_push():
+    plan = plan_v2([can1_relocation(), relocated_can1_out()])
+    plan["pushes"][0]["carried"] = ["can2"]
+    plan["pushes"][1]["carried"] = ["can2"]
+    assert check_plan(square_scenario(RELOCATED_CAN), plan) == [
+        "push 0 (can1): carried is only for group pushes, not 'relocate'",
+        "push 1 (can1): carried is only for group pushes, not 'out'",
+    ]
+
+
+@pytest.mark.parametrize(
+    ("carried", "message"),
+    [
+        (None, "push 0 (can1): carried is missing"),
+        ([], "push 0 (can1): carried is empty"),
+        ("can2", "push 0 (can1): carried is not an array"),
+        (["can2", 3], "push 0 (can1): carried[1] is not a string"),
+    ],
+)
+def test_catches_group_push_without_carried_objects(carried, message):
+    plan = plan_v2([can1_group_push()])
+    if carried is None:
+        del plan["pushes"][0]["carried"]
+    else:
+        plan["pushes"][0]["carried"] = carried
+    assert_has(check_plan(group_scenario(), plan), message)
+
+
+def test_catches_distance_on_a_push_that_is_no_relocation():
+    plan = plan_v2([can1_group_push()])
+    plan["pushes"][0]["distance"] = 0.2
+    assert check_plan(group_scenario(), plan) == ["push 0 (can1): distance is only for relocate pushes, not 'group'"]
+
+
+@pytest.mark.parametrize(
+    ("distance", "message"),
+    [
+        (None, "push 0 (can1): distance is missing"),
+        (-0.25, "push 0 (can1): distance -0.25 m is not positive"),
+        (0, "push 0 (can1): distance 0 m is not positive"),
+        (math.inf, "push 0 (can1): distance is not finite"),
+        ("far", "push 0 (can1): distance is not a number"),
+    ],
+)
+def test_catches_relocation_without_a_positive_distance(distance, message):
+    plan = plan_v2([can1_relocation(), relocated_can1_out()])
+    if distance is None:
+        del plan["pushes"][0]["distance"]
+    else:
+        plan["pushes"][0]["distance"] = distance
+    assert_has(check_plan(square_scenario(RELOCATED_CAN), plan), message)
+
+
+def test_unreadable_relocation_leaves_its_object_on_the_territory():
+    plan = plan_v2([can1_relocation()], "impossible", [left("can1", "no_path")])
+    del plan["pushes"][0]["distance"]
+    assert check_plan(square_scenario(RELOCATED_CAN), plan) == ["push 0 (can1): distance is missing"]
+
+
+@pytest.mark.parametrize(
+    ("kind", "message"),
+    [
+        ("shove", "push 0 (can1): unknown kind 'shove'"),
+        (None, "push 0 (can1): kind is missing"),
+        (1, "push 0 (can1): kind is not a string"),
+    ],
+)
+def test_catches_unknown_or_missing_kind(kind, message):
+    plan = plan_v2([can1_group_push()])
+    if kind is None:
+        del plan["pushes"][0]["kind"]
+    else:
+        plan["pushes"][0]["kind"] = kind
+    assert_has(check_plan(group_scenario(), plan), message)
+
+
+def test_version_one_knows_no_kind_carried_or_distance():
+    plan = can1_plan()
+    plan["pushes"][0]["kind"] = "out"
+    assert check_plan(circle_scenario([CAN1]), plan) == ["push 0 (can1): unknown key 'kind' in version 1"]
+    plan["pushes"][0].update(carried=["can2"], distance=0.1)
+    assert check_plan(circle_scenario([CAN1]), plan) == [
+        "push 0 (can1): unknown key 'kind' in version 1",
+        "push 0 (can1): unknown key 'carried' in version 1",
+        "push 0 (can1): unknown key 'distance' in version 1",
+    ]
+
+
+def test_extended_algorithm_needs_version_two():
+    plan = can1_plan()
+    plan["algorithm"] = "extended"
+    assert check_plan(circle_scenario([CAN1]), plan) == ["plan: unknown algorithm 'extended'"]
+
+
+def test_version_two_plans_too_report_non_finite_stats():
+    plan = plan_v2([can1_group_push()])
+    plan["stats"]["search_nodes"] = math.nan
+    assert_has(check_plan(group_scenario(), plan), "plan: stats/search_nodes is not finite")
