@@ -101,10 +101,9 @@ TEST(PathFinder, NoPathIntoAClosedRingAndTheSecondAnswerIsFree) {
   PathFinder finder;
   finder.reset(territory, 0.0992, 0.005);
   EXPECT_FALSE(finder.find({0.0, -0.39}, {0.0, 0.0}, index));
-  const std::size_t expansions = finder.expansions();
-  EXPECT_GT(expansions, 0u);
+  EXPECT_FALSE(finder.reachable({0.0, -0.39}, {0.0, 0.0}, index));
   EXPECT_FALSE(finder.find({0.0, -0.39}, {0.05, 0.02}, index));
-  EXPECT_EQ(finder.expansions(), expansions) << "answered from the exhausted search";
+  EXPECT_EQ(finder.expansions(), 0u) << "both answered from the grid's components, without a search";
   // Removing a ring object opens the ring.
   index.remove(0);
   finder.object_removed(ring[0]);

@@ -99,6 +99,19 @@ double ConvexRegion::extent() const {
   return std::max(size.x(), size.y());
 }
 
+bool ConvexRegion::operator==(const ConvexRegion& other) const {
+  if (is_circle_ != other.is_circle_ || center_ != other.center_ || radius_ != other.radius_ ||
+      vertices_.size() != other.vertices_.size()) {
+    return false;
+  }
+  for (std::size_t i = 0; i < vertices_.size(); ++i) {
+    if (vertices_[i] != other.vertices_[i]) {
+      return false;
+    }
+  }
+  return true;
+}
+
 bool ConvexRegion::contains(const Vec2& p) const {
   if (is_circle_) {
     return (p - center_).norm() <= radius_;

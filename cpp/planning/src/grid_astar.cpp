@@ -4,8 +4,10 @@
 // a cell's mark counts only when its tag matches the current search, so
 // nothing is cleared in between. The open list pops in the order (smaller f,
 // larger g, smaller cell index) and uses lazy deletion: a cell pushed again
-// with a lower g leaves a stale entry behind, which with a consistent
-// heuristic comes out only after the cell is closed, and is then skipped.
+// with a lower g leaves a stale entry behind, which comes out only after the
+// fresh one (they share the cell's h), so after the cell is closed, and is
+// then skipped. A closed cell is never opened again, so a weighted
+// heuristic gives weighted A*.
 //
 // Two searches give that order:
 //  - search_general, for any diagonal cost: a 4-ary heap of (f, tie) entries
@@ -360,7 +362,8 @@ class GridAstar::HeapQueue {
 constexpr double kCostUnits = 65536.0;
 
 bool GridAstar::search_general(const GridView& grid, std::uint32_t start, std::uint32_t goal, double diagonal,
-                               std::size_t max_expansions, std::size_t& expansions_out, double& goal_g) {
+                               double weight, std::size_t max_expansions, std::size_t& expansions_out,
+                               double& goal_g) {
   const Neighbourhood around(grid, goal);
   CellState* const cells = cells_.data();
   const std::uint32_t open_tag = general_tag_;
@@ -377,10 +380,13 @@ bool GridAstar::search_general(const GridView& grid, std::uint32_t start, std::u
   for (int bit = 0; bit < 11; ++bit) {
     window_cost[bit] = window_dx(bit) != 0 && window_dy(bit) != 0 ? diagonal_units : straight;
   }
-  const auto octile = [straight, diagonal_units](int adx, int ady) {
+  // A weight above 1 rounds the heuristic to whole units, so that f stays
+  // a sum of whole numbers.
+  const auto octile = [straight, diagonal_units, weight](int adx, int ady) {
     const int dmin = adx < ady ? adx : ady;
     const int dmax = adx < ady ? ady : adx;
-    return straight * static_cast<double>(dmax - dmin) + diagonal_units * static_cast<double>(dmin);
+    const double h = straight * static_cast<double>(dmax - dmin) + diagonal_units * static_cast<double>(dmin);
+    return weight == 1.0 ? h : std::round(weight * h);
   };
 
   HeapQueue open(heap_, hot_);
@@ -615,9 +621,14 @@ GridPath GridAstar::find_path(const GridView& grid, GridCell start, GridCell goa
   if (!(diagonal >= 1.0 && diagonal <= 2.0)) {
     throw std::invalid_argument("GridAstar: diagonal_cost must be in [1, 2], got " + std::to_string(diagonal));
   }
+  const double weight = options.heuristic_weight;
+  if (!(weight >= 1.0 && weight <= 10.0)) {
+    throw std::invalid_argument("GridAstar: heuristic_weight must be in [1, 10], got " + std::to_string(weight));
+  }
 
-  // Unit steps, when g and f (below 2^31 + 2^17) fit 32 bits.
-  const bool unit = diagonal == 1.0 && cells <= (std::uint64_t{1} << 30);
+  // Unit steps, when g and f (below 2^31 + 2^17) fit 32 bits, and the
+  // heuristic is the plain distance.
+  const bool unit = diagonal == 1.0 && weight == 1.0 && cells <= (std::uint64_t{1} << 30);
   // A new generation: every mark of earlier searches becomes "not seen".
   if (unit) {
     if (unit_tag_ + 2 >= kUnitTagLimit) {
@@ -657,7 +668,7 @@ GridPath GridAstar::find_path(const GridView& grid, GridCell start, GridCell goa
     found = search_unit(grid, index_of(start), index_of(goal), options.max_expansions, result.expansions, goal_g);
   } else {
     grow_exactly(cells_, cells);
-    found = search_general(grid, index_of(start), index_of(goal), diagonal, options.max_expansions,
+    found = search_general(grid, index_of(start), index_of(goal), diagonal, weight, options.max_expansions,
                            result.expansions, goal_g);
   }
   if (!found) return result;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 #include <stdexcept>
 #include <string>
 
@@ -38,16 +39,74 @@ void OccupancyGrid::reset(const geometry::ConvexRegion& territory, double body_r
   clearance_ = body_radius + resolution * std::sqrt(0.5) + kInflationMargin;
 
   const std::size_t cells = static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_);
-  outside_.assign(cells, 0);
+  outside_.assign(cells, 1);
   cover_.assign(cells, 0);
-  blocked_.assign(cells, 0);
+  // A row's cells whose centres lie at least the clearance inside form one
+  // run (the territory shrunk by the clearance is convex). Found on the
+  // shrunk region's outline, the run's ends are then settled by the exact
+  // test, cell by cell, so that the grid is what testing every cell gives.
+  const auto outside = [&](int x, int y) { return territory.signed_distance(center_of({x, y})) > -clearance_; };
   for (int y = 0; y < height_; ++y) {
-    for (int x = 0; x < width_; ++x) {
-      const std::size_t i = index({x, y});
-      outside_[i] = static_cast<std::uint8_t>(territory.signed_distance(center_of({x, y})) > -clearance_);
-      refresh(i);
+    const auto run = inside_run(territory, center_of({0, y}).y());
+    if (!run) {
+      continue;
+    }
+    const double first = std::ceil((run->first - origin_.x()) / resolution_ - 0.5);
+    const double last = std::floor((run->second - origin_.x()) / resolution_ - 0.5);
+    int low = static_cast<int>(std::clamp(first, 0.0, static_cast<double>(width_)));
+    int high = static_cast<int>(std::clamp(last, -1.0, static_cast<double>(width_ - 1)));
+    // Settle the ends exactly: grow while the neighbour is inside, shrink
+    // while the end is outside.
+    while (low > 0 && !outside(low - 1, y)) --low;
+    while (low <= high && outside(low, y)) ++low;
+    while (high + 1 < width_ && !outside(high + 1, y)) ++high;
+    while (high >= low && outside(high, y)) --high;
+    for (int x = low; x <= high; ++x) {
+      outside_[index({x, y})] = 0;
     }
   }
+  blocked_.assign(outside_.begin(), outside_.end());
+}
+
+std::optional<std::pair<double, double>> OccupancyGrid::inside_run(const geometry::ConvexRegion& territory,
+                                                                   double y) const {
+  // The x interval [m] of the horizontal line at `y` where the territory,
+  // shrunk by the clearance, lies; widened a little, as the ends are
+  // settled exactly afterwards.
+  constexpr double kSlack = 1e-9;
+  if (territory.is_circle()) {
+    const double reach = territory.radius() - clearance_;
+    const double dy = y - territory.center().y();
+    if (reach < 0.0 || std::abs(dy) > reach) {
+      return std::nullopt;
+    }
+    const double half = std::sqrt(reach * reach - dy * dy);
+    return std::pair{territory.center().x() - half - kSlack, territory.center().x() + half + kSlack};
+  }
+  // Inside a convex polygon, the distance to the boundary is the least
+  // distance to an edge's line: intersect the half-planes moved in by the
+  // clearance.
+  double low = -std::numeric_limits<double>::infinity();
+  double high = std::numeric_limits<double>::infinity();
+  const auto& vertices = territory.vertices();
+  for (std::size_t i = 0; i < vertices.size(); ++i) {
+    const Vec2& a = vertices[i];
+    const Vec2 edge = vertices[(i + 1) % vertices.size()] - a;
+    const Vec2 inward = Vec2(-edge.y(), edge.x()).normalized();  // counter-clockwise polygon
+    // inward . (p - a) >= clearance, with p = (x, y).
+    const double rest = clearance_ - inward.y() * (y - a.y()) + inward.x() * a.x();
+    if (inward.x() > 1e-15) {
+      low = std::max(low, rest / inward.x());
+    } else if (inward.x() < -1e-15) {
+      high = std::min(high, rest / inward.x());
+    } else if (rest - inward.x() * a.x() > kSlack) {
+      return std::nullopt;  // beyond a horizontal edge, clearly
+    }
+  }
+  if (!(low <= high)) {
+    return std::nullopt;
+  }
+  return std::pair{low - kSlack, high + kSlack};
 }
 
 template <typename Visit>
@@ -67,22 +126,75 @@ void OccupancyGrid::for_each_covered(const Disc& object, const Visit& visit) {
   }
 }
 
-void OccupancyGrid::add_obstacle(const Disc& object) {
+void OccupancyGrid::add_obstacle(const Disc& object, std::vector<std::size_t>* newly_blocked) {
   for_each_covered(object, [&](std::size_t i) {
+    const bool was_free = blocked_[i] == 0;
     if (cover_[i] < std::numeric_limits<std::uint16_t>::max()) {
       ++cover_[i];
     }
     refresh(i);
+    if (newly_blocked != nullptr && was_free && blocked_[i] != 0) {
+      newly_blocked->push_back(i);
+    }
   });
 }
 
-void OccupancyGrid::remove_obstacle(const Disc& object) {
+void OccupancyGrid::remove_obstacle(const Disc& object, std::vector<std::size_t>* freed) {
   for_each_covered(object, [&](std::size_t i) {
+    const bool was_blocked = blocked_[i] != 0;
     if (cover_[i] > 0) {
       --cover_[i];
     }
     refresh(i);
+    if (freed != nullptr && was_blocked && blocked_[i] == 0) {
+      freed->push_back(i);
+    }
   });
+}
+
+bool OccupancyGrid::segment_free(const Vec2& a, const Vec2& b) const {
+  // Walk the cells the segment crosses (a grid traversal in cell units);
+  // where it passes a cell corner, both cells beside the corner count.
+  const Vec2 from = (a - origin_) / resolution_;
+  const Vec2 to = (b - origin_) / resolution_;
+  int x = static_cast<int>(std::floor(from.x()));
+  int y = static_cast<int>(std::floor(from.y()));
+  const int end_x = static_cast<int>(std::floor(to.x()));
+  const int end_y = static_cast<int>(std::floor(to.y()));
+  const auto open = [&](int cx, int cy) { return free({cx, cy}); };
+  if (!open(x, y)) {
+    return false;
+  }
+  const Vec2 d = to - from;
+  const int step_x = d.x() > 0.0 ? 1 : -1;
+  const int step_y = d.y() > 0.0 ? 1 : -1;
+  constexpr double kInfinity = std::numeric_limits<double>::infinity();
+  const double delta_x = d.x() != 0.0 ? std::abs(1.0 / d.x()) : kInfinity;
+  const double delta_y = d.y() != 0.0 ? std::abs(1.0 / d.y()) : kInfinity;
+  double next_x = d.x() != 0.0 ? ((d.x() > 0.0 ? x + 1 - from.x() : from.x() - x) * delta_x) : kInfinity;
+  double next_y = d.y() != 0.0 ? ((d.y() > 0.0 ? y + 1 - from.y() : from.y() - y) * delta_y) : kInfinity;
+  // The cell count bounds the walk, whatever rounding does.
+  for (int steps = std::abs(end_x - x) + std::abs(end_y - y) + 2; steps > 0 && (x != end_x || y != end_y); --steps) {
+    if (next_x < next_y) {
+      x += step_x;
+      next_x += delta_x;
+    } else if (next_y < next_x) {
+      y += step_y;
+      next_y += delta_y;
+    } else {
+      if (!open(x + step_x, y) || !open(x, y + step_y)) {
+        return false;
+      }
+      x += step_x;
+      y += step_y;
+      next_x += delta_x;
+      next_y += delta_y;
+    }
+    if (!open(x, y)) {
+      return false;
+    }
+  }
+  return x == end_x && y == end_y;
 }
 
 std::optional<GridCell> OccupancyGrid::cell_of(const Vec2& p) const {

@@ -35,6 +35,10 @@ class ConvexRegion {
   /// An axis-aligned square of side `side` [m] centred on `center`.
   static ConvexRegion square(const Vec2& center, double side);
 
+  /// True if both are the same region: the same kind, centre, radius and
+  /// vertices, bit for bit.
+  bool operator==(const ConvexRegion& other) const;
+
   bool is_circle() const { return is_circle_; }
   /// Circle centre [m]; for a polygon, the vertex centroid.
   const Vec2& center() const { return center_; }

@@ -1,6 +1,6 @@
 #pragma once
 /// A* on an 8-connected occupancy grid: the path search of Condition 3
-/// (PAPER.md, "Conditions for pushing Oi out"), usable on its own.
+/// (docs/model.md, "Conditions for pushing an object out"), usable on its own.
 
 #include <cstddef>
 #include <cstdint>
@@ -32,6 +32,12 @@ struct AstarOptions {
   /// Stop after this many expansions and report no path (0: no limit). The
   /// goal is still found if it is the last cell expanded.
   std::size_t max_expansions = 0;
+  /// The heuristic's weight w, in [1, 10]. 1 gives the cheapest path; above
+  /// 1 the search is weighted A* (no cell is expanded twice): the path costs
+  /// at most w times the cheapest, and far fewer cells are expanded where
+  /// obstacles make detours. Above 1 the general search runs whatever the
+  /// diagonal cost.
+  double heuristic_weight = 1.0;
 };
 
 /// The result of one search.
@@ -44,7 +50,8 @@ struct GridPath {
 
 /// Reusable A* search. Diagonal steps may pass between two blocked
 /// orthogonal neighbours, as in most grid planners. The heuristic is the
-/// octile distance for `diagonal_cost` (consistent, so paths are optimal).
+/// octile distance for `diagonal_cost` (consistent, so paths are optimal),
+/// times `heuristic_weight`.
 /// Ties in f are broken towards the larger g, then the smaller cell index
 /// (row-major), so the same grid always gives the same path. Costs are
 /// summed exactly, in whole units of 2^-16 straight steps (the diagonal cost
@@ -99,7 +106,7 @@ class GridAstar {
   class HeapQueue;  // defined in grid_astar.cpp
 
   /// Both return whether they reached the goal; then `goal_g` is its g.
-  bool search_general(const GridView& grid, std::uint32_t start, std::uint32_t goal, double diagonal,
+  bool search_general(const GridView& grid, std::uint32_t start, std::uint32_t goal, double diagonal, double weight,
                       std::size_t max_expansions, std::size_t& expansions, double& goal_g);
   bool search_unit(const GridView& grid, std::uint32_t start, std::uint32_t goal, std::size_t max_expansions,
                    std::size_t& expansions, double& goal_g);

@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "terraclean/geometry/convex_region.hpp"
@@ -25,10 +26,13 @@ class OccupancyGrid {
   /// obstacles yet. Reuses the buffers of the previous reset.
   void reset(const geometry::ConvexRegion& territory, double body_radius, double resolution);
 
-  /// Marks the cells an object blocks (its circle inflated by the clearance).
-  void add_obstacle(const Disc& object);
-  /// Undoes add_obstacle() for the same disc.
-  void remove_obstacle(const Disc& object);
+  /// Marks the cells an object blocks (its circle inflated by the
+  /// clearance). Appends the cells that were free and now are blocked to
+  /// `newly_blocked`, if given (row-major indices).
+  void add_obstacle(const Disc& object, std::vector<std::size_t>* newly_blocked = nullptr);
+  /// Undoes add_obstacle() for the same disc. Appends the cells that are now
+  /// free to `freed`, if given.
+  void remove_obstacle(const Disc& object, std::vector<std::size_t>* freed = nullptr);
 
   int width() const { return width_; }
   int height() const { return height_; }
@@ -43,6 +47,11 @@ class OccupancyGrid {
   Vec2 center_of(GridCell cell) const;
   bool on_grid(GridCell cell) const { return cell.x >= 0 && cell.y >= 0 && cell.x < width_ && cell.y < height_; }
   bool free(GridCell cell) const { return on_grid(cell) && blocked_[index(cell)] == 0; }
+  /// True if every cell the segment from `a` to `b` [m] passes through, or
+  /// touches, is free: then a robot centred anywhere on it is clear (the
+  /// cells being free for a robot anywhere within half a diagonal of their
+  /// centres). False says nothing.
+  bool segment_free(const Vec2& a, const Vec2& b) const;
 
  private:
   std::size_t index(GridCell cell) const {
@@ -50,6 +59,9 @@ class OccupancyGrid {
   }
   template <typename Visit>
   void for_each_covered(const Disc& object, const Visit& visit);
+  /// Where the row at `y` [m] lies at least the clearance inside, roughly
+  /// (the x interval [m]), or nullopt where it does not.
+  std::optional<std::pair<double, double>> inside_run(const geometry::ConvexRegion& territory, double y) const;
   void refresh(std::size_t i) { blocked_[i] = static_cast<std::uint8_t>(outside_[i] != 0 || cover_[i] != 0); }
 
   Vec2 origin_{0.0, 0.0};  // lower-left corner of cell (0, 0)
