@@ -1,6 +1,6 @@
-// The plan file format: enum names, bit-exact round trips, canonical bytes,
-// every reading problem named by its JSON path, malformed text with line and
-// column, and atomic saving.
+// The plan file format: enum names, bit-exact round trips, canonical bytes of
+// version 2, version 1 still read, every reading problem named by its JSON
+// path, malformed text with line and column, and atomic saving.
 
 #include <gtest/gtest.h>
 
@@ -48,6 +48,9 @@ void expect_same_plan(const Plan& a, const Plan& b) {
     const Push& p = a.pushes[i];
     const Push& q = b.pushes[i];
     EXPECT_EQ(p.object, q.object);
+    EXPECT_EQ(p.kind, q.kind);
+    EXPECT_EQ(p.carried, q.carried);
+    EXPECT_TRUE(same_bits(p.distance, q.distance));
     EXPECT_TRUE(same_bits(p.direction, q.direction));
     EXPECT_TRUE(same_bits(p.rotation, q.rotation));
     expect_same_point(p.start, q.start);
@@ -67,12 +70,15 @@ void expect_same_plan(const Plan& a, const Plan& b) {
   EXPECT_EQ(a.stats.astar_expansions, b.stats.astar_expansions);
   EXPECT_EQ(a.stats.decisions, b.stats.decisions);
   EXPECT_EQ(a.stats.candidates, b.stats.candidates);
+  EXPECT_EQ(a.stats.relocations, b.stats.relocations);
+  EXPECT_EQ(a.stats.search_nodes, b.stats.search_nodes);
+  EXPECT_EQ(a.stats.bound, b.stats.bound);
 }
 
 /// A plan whose numbers have no short decimal form, with every enum used.
 Plan awkward_plan() {
   Plan plan;
-  plan.algorithm = Algorithm::minimal;
+  plan.algorithm = Algorithm::extended;
   plan.outcome = Outcome::impossible;
   Push first;
   first.object = "can/1~x";  // needs JSON pointer escaping, were it a key
@@ -84,8 +90,12 @@ Plan awkward_plan() {
   first.path = {{-0.3, -0.25}, {std::numeric_limits<double>::denorm_min(), -1e-300}, {0.1 + 0.2, 1.0 / 3.0}};
   first.object_final = {std::numeric_limits<double>::max(), -std::numeric_limits<double>::min()};
   first.robot_final = {std::nextafter(0.5, 1.0), -std::numbers::pi / 7.0};
+  first.kind = PushKind::group;
+  first.carried = {"ahead", "ünïcode-2"};
   Push second;
   second.object = "ünïcode";
+  second.kind = PushKind::relocate;
+  second.distance = 0.1 + 0.2;
   second.direction = -std::numbers::pi / 2.0;
   second.rotation = 2.0 / 3.0;
   second.start = {1e-7, 123456789.125};
@@ -102,11 +112,36 @@ Plan awkward_plan() {
   plan.stats = {.planning_ms = 0.1 * 3.0,
                 .astar_expansions = std::numeric_limits<std::size_t>::max(),
                 .decisions = 5,
-                .candidates = 0};
+                .candidates = 0,
+                .relocations = 1,
+                .search_nodes = 77,
+                .bound = "nodes"};
   return plan;
 }
 
-/// A small valid plan document with three pushes and one object left.
+/// A small valid version-2 plan document: an out push, a group push, a
+/// relocation and one object left.
+Json valid_plan_json_v2() {
+  return Json::parse(R"({
+    "format": "terraclean-plan", "version": 2, "algorithm": "extended", "outcome": "impossible",
+    "pushes": [
+      {"object": "a", "kind": "out", "direction": 0.0, "rotation": 0.0, "start": [0.1, 0.0],
+       "corridor": {"length": 0.3, "width": 0.22}, "path": [[0.0, 0.0], [0.1, 0.0]],
+       "object_final": [0.54, 0.0], "robot_final": [0.39, 0.0]},
+      {"object": "b", "kind": "group", "direction": 1.5, "rotation": 0.1, "start": [0.0, 0.1],
+       "corridor": {"length": 0.3, "width": 0.22}, "path": [[0.39, 0.0], [0.0, 0.1]],
+       "object_final": [0.0, 0.54], "robot_final": [0.0, 0.39], "carried": ["e", "f"]},
+      {"object": "c", "kind": "relocate", "direction": 3.0, "rotation": -0.2, "start": [-0.1, 0.0],
+       "corridor": {"length": 0.2, "width": 0.22}, "path": [[0.0, 0.39], [-0.1, 0.0]],
+       "object_final": [-0.4, 0.0], "robot_final": [-0.25, 0.0], "distance": 0.2}
+    ],
+    "remaining": [{"object": "d", "reason": "start_blocked"}],
+    "stats": {"planning_ms": 1.5, "astar_expansions": 1800, "decisions": 4, "candidates": 40,
+              "relocations": 1, "search_nodes": 12, "bound": "depth"}
+  })");
+}
+
+/// A small valid version-1 plan document with three pushes and one object left.
 Json valid_plan_json() {
   return Json::parse(R"({
     "format": "terraclean-plan", "version": 1, "algorithm": "primitive", "outcome": "impossible",
@@ -188,6 +223,10 @@ TEST(PlanEnums, NamesAreTheFileNamesAndReadBack) {
   EXPECT_EQ(to_string(Algorithm::single_object), "single_object");
   EXPECT_EQ(to_string(Algorithm::minimal), "minimal");
   EXPECT_EQ(to_string(Algorithm::primitive), "primitive");
+  EXPECT_EQ(to_string(Algorithm::extended), "extended");
+  EXPECT_EQ(to_string(PushKind::out), "out");
+  EXPECT_EQ(to_string(PushKind::group), "group");
+  EXPECT_EQ(to_string(PushKind::relocate), "relocate");
   EXPECT_EQ(to_string(Outcome::cleared), "cleared");
   EXPECT_EQ(to_string(Outcome::impossible), "impossible");
   EXPECT_EQ(to_string(Outcome::cancelled), "cancelled");
@@ -196,8 +235,11 @@ TEST(PlanEnums, NamesAreTheFileNamesAndReadBack) {
   EXPECT_EQ(to_string(FailureReason::start_blocked), "start_blocked");
   EXPECT_EQ(to_string(FailureReason::no_path), "no_path");
 
-  for (const Algorithm a : {Algorithm::single_object, Algorithm::minimal, Algorithm::primitive}) {
+  for (const Algorithm a : {Algorithm::single_object, Algorithm::minimal, Algorithm::primitive, Algorithm::extended}) {
     EXPECT_EQ(algorithm_from_string(to_string(a)), a);
+  }
+  for (const PushKind k : {PushKind::out, PushKind::group, PushKind::relocate}) {
+    EXPECT_EQ(push_kind_from_string(to_string(k)), k);
   }
   for (const Outcome o : {Outcome::cleared, Outcome::impossible, Outcome::cancelled}) {
     EXPECT_EQ(outcome_from_string(to_string(o)), o);
@@ -213,6 +255,7 @@ TEST(PlanEnums, UnknownNamesAndValues) {
   EXPECT_EQ(algorithm_from_string("3"), std::nullopt);
   EXPECT_EQ(outcome_from_string(""), std::nullopt);
   EXPECT_EQ(failure_reason_from_string("no clear corridor"), std::nullopt);
+  EXPECT_EQ(push_kind_from_string("Out"), std::nullopt);
   EXPECT_EQ(to_string(static_cast<Outcome>(42)), "unknown");
 }
 
@@ -243,11 +286,23 @@ TEST(PlanJson, KeysInTheDocumentedOrder) {
                                             "stats"}));
   keys.clear();
   for (const auto& [key, value] : json["pushes"][0].items()) keys.push_back(key);
-  EXPECT_EQ(keys, (std::vector<std::string>{"object", "direction", "rotation", "start", "corridor", "path",
+  EXPECT_EQ(keys, (std::vector<std::string>{"object", "kind", "direction", "rotation", "start", "corridor", "path",
+                                            "object_final", "robot_final", "carried"}));
+  keys.clear();
+  for (const auto& [key, value] : json["pushes"][1].items()) keys.push_back(key);
+  EXPECT_EQ(keys, (std::vector<std::string>{"object", "kind", "direction", "rotation", "start", "corridor", "path",
+                                            "object_final", "robot_final", "distance"}));
+  keys.clear();
+  Plan simple = awkward_plan();
+  simple.pushes[0].kind = PushKind::out;  // an out push lists neither carried nor distance
+  const Json out = plan_to_json(simple);
+  for (const auto& [key, value] : out["pushes"][0].items()) keys.push_back(key);
+  EXPECT_EQ(keys, (std::vector<std::string>{"object", "kind", "direction", "rotation", "start", "corridor", "path",
                                             "object_final", "robot_final"}));
   keys.clear();
   for (const auto& [key, value] : json["stats"].items()) keys.push_back(key);
-  EXPECT_EQ(keys, (std::vector<std::string>{"planning_ms", "astar_expansions", "decisions", "candidates"}));
+  EXPECT_EQ(keys, (std::vector<std::string>{"planning_ms", "astar_expansions", "decisions", "candidates",
+                                            "relocations", "search_nodes", "bound"}));
   EXPECT_EQ(json["remaining"][1], Json({{"object", "b"}, {"reason", "start_outside"}}));
 }
 
@@ -264,15 +319,16 @@ TEST(PlanJson, CanonicalBytesAreStable) {
   push.object_final = {0.51, 0.25};
   push.robot_final = {0.41, 0.21};
   plan.pushes = {push};
-  plan.stats = {.planning_ms = 0.4, .astar_expansions = 1800, .decisions = 1, .candidates = 12};
+  plan.stats = {.planning_ms = 0.4, .astar_expansions = 1800, .decisions = 1, .candidates = 12, .bound = {}};
   const std::string expected = R"({
   "format": "terraclean-plan",
-  "version": 1,
+  "version": 2,
   "algorithm": "primitive",
   "outcome": "cleared",
   "pushes": [
     {
       "object": "can1",
+      "kind": "out",
       "direction": 0.38,
       "rotation": 0.0,
       "start": [0.1, 0.04],
@@ -283,7 +339,15 @@ TEST(PlanJson, CanonicalBytesAreStable) {
     }
   ],
   "remaining": [],
-  "stats": {"planning_ms": 0.4, "astar_expansions": 1800, "decisions": 1, "candidates": 12}
+  "stats": {
+    "planning_ms": 0.4,
+    "astar_expansions": 1800,
+    "decisions": 1,
+    "candidates": 12,
+    "relocations": 0,
+    "search_nodes": 0,
+    "bound": null
+  }
 }
 )";
   EXPECT_EQ(dump_plan(plan), expected);
@@ -291,7 +355,7 @@ TEST(PlanJson, CanonicalBytesAreStable) {
 }
 
 TEST(PlanJson, DocumentedExampleReadsWithStatsDefaults) {
-  // The example of ARCHITECTURE.md, "Plan", whose stats leave out two counters.
+  // The version-1 example of docs/formats.md, "Plan", whose stats leave out two counters.
   const Plan plan = parse_plan(R"({
     "format": "terraclean-plan", "version": 1, "algorithm": "primitive",
     "outcome": "cleared",
@@ -311,6 +375,33 @@ TEST(PlanJson, DocumentedExampleReadsWithStatsDefaults) {
   EXPECT_EQ(plan.stats.astar_expansions, 1800u);
   EXPECT_EQ(plan.stats.decisions, 0u);
   EXPECT_EQ(plan.stats.candidates, 0u);
+}
+
+TEST(PlanJson, VersionOneReadsAsOutPushes) {
+  const Plan plan = plan_from_json(valid_plan_json(), "plan.json");
+  ASSERT_EQ(plan.pushes.size(), 3u);
+  for (const Push& push : plan.pushes) {
+    EXPECT_EQ(push.kind, PushKind::out);
+    EXPECT_TRUE(push.carried.empty());
+  }
+  EXPECT_EQ(plan.algorithm, Algorithm::primitive);
+}
+
+TEST(PlanJson, VersionTwoReadsEveryKind) {
+  const Plan plan = plan_from_json(valid_plan_json_v2(), "plan.json");
+  ASSERT_EQ(plan.pushes.size(), 3u);
+  EXPECT_EQ(plan.algorithm, Algorithm::extended);
+  EXPECT_EQ(plan.pushes[0].kind, PushKind::out);
+  EXPECT_EQ(plan.pushes[1].kind, PushKind::group);
+  EXPECT_EQ(plan.pushes[1].carried, (std::vector<std::string>{"e", "f"}));
+  EXPECT_EQ(plan.pushes[2].kind, PushKind::relocate);
+  EXPECT_EQ(plan.pushes[2].distance, 0.2);
+  EXPECT_EQ(plan.stats.relocations, 1u);
+  EXPECT_EQ(plan.stats.search_nodes, 12u);
+  EXPECT_EQ(plan.stats.bound, "depth");
+  // Read back and written, a version-1 file becomes the same plan in version 2.
+  const Plan old = plan_from_json(valid_plan_json(), "plan.json");
+  expect_same_plan(parse_plan(dump_plan(old)), old);
 }
 
 TEST(PlanJson, StatsAreOptional) {
@@ -362,7 +453,7 @@ TEST(PlanJsonProblems, MessageIsSourcePathRuleAndValue) {
 
 TEST(PlanJsonProblems, EveryProblemIsCollectedInDocumentOrder) {
   Json document = valid_plan_json();
-  document["version"] = 2;
+  document["version"] = 3;
   document["pushes"][0]["rotation"] = "left";
   document["pushes"][1].erase("robot_final");
   document["remaining"][0]["reason"] = "tired";
@@ -371,7 +462,7 @@ TEST(PlanJsonProblems, EveryProblemIsCollectedInDocumentOrder) {
   std::vector<std::string> messages;
   for (const Problem& problem : problems) messages.push_back(problem.message());
   EXPECT_EQ(messages, (std::vector<std::string>{
-                          "/version: must be 1, got 2",
+                          "/version: must be 1 or 2, got 3",
                           "/pushes/0/rotation: must be a finite number, got \"left\"",
                           "/pushes/1/robot_final: is required, got nothing",
                           "/remaining/0/reason: must be one of \"no_clear_corridor\", \"start_outside\", "
@@ -386,10 +477,18 @@ TEST(PlanJsonProblems, HeaderAndEnums) {
   EXPECT_EQ(only_problem(document), "/format: must be \"terraclean-plan\", got \"terraclean-scenario\"");
   document = valid_plan_json();
   document["version"] = "1";
-  EXPECT_EQ(only_problem(document), "/version: must be 1, got \"1\"");
+  EXPECT_EQ(only_problem(document), "/version: must be 1 or 2, got \"1\"");
   document = valid_plan_json();
   document["algorithm"] = 3;
   EXPECT_EQ(only_problem(document), "/algorithm: must be one of \"primitive\", \"minimal\", \"single_object\", got 3");
+  document = valid_plan_json();
+  document["algorithm"] = "extended";  // the extension's plans are version 2
+  EXPECT_EQ(only_problem(document),
+            "/algorithm: must be one of \"primitive\", \"minimal\", \"single_object\", got \"extended\"");
+  document = valid_plan_json_v2();
+  document["algorithm"] = "beyond";
+  EXPECT_EQ(only_problem(document), "/algorithm: must be one of \"primitive\", \"minimal\", \"single_object\", "
+                                    "\"extended\", got \"beyond\"");
   document = valid_plan_json();
   document["outcome"] = "timeout";
   EXPECT_EQ(only_problem(document),
@@ -418,6 +517,69 @@ TEST(PlanJsonProblems, EveryKeyButStatsIsRequired) {
     document["remaining"][0].erase(key);
     EXPECT_EQ(only_problem(document), "/remaining/0/" + key + ": is required, got nothing");
   }
+}
+
+TEST(PlanJsonProblems, VersionOneHasNoKinds) {
+  for (const auto& [key, value] : {std::pair<std::string, Json>{"kind", "out"},
+                                   std::pair<std::string, Json>{"carried", Json::array({"b"})},
+                                   std::pair<std::string, Json>{"distance", 0.1}}) {
+    Json document = valid_plan_json();
+    document["pushes"][1][key] = value;
+    EXPECT_EQ(only_problem(document), "/pushes/1/" + key + ": unknown key, got " + value.dump());
+  }
+  Json document = valid_plan_json();
+  document["stats"]["relocations"] = 0;
+  EXPECT_EQ(only_problem(document), "/stats/relocations: unknown key, got 0");
+}
+
+TEST(PlanJsonProblems, VersionTwoKindsAndTheirFields) {
+  Json document = valid_plan_json_v2();
+  document["pushes"][0].erase("kind");
+  EXPECT_EQ(only_problem(document), "/pushes/0/kind: is required, got nothing");
+  document = valid_plan_json_v2();
+  document["pushes"][0]["kind"] = "shove";
+  EXPECT_EQ(only_problem(document),
+            "/pushes/0/kind: must be one of \"out\", \"group\", \"relocate\", got \"shove\"");
+  document = valid_plan_json_v2();
+  document["pushes"][1].erase("carried");
+  EXPECT_EQ(only_problem(document), "/pushes/1/carried: is required, got nothing");
+  document = valid_plan_json_v2();
+  document["pushes"][0]["carried"] = Json::array({"b"});
+  EXPECT_EQ(only_problem(document), "/pushes/0/carried: only a group push carries objects, got [\"b\"]");
+  document = valid_plan_json_v2();
+  document["pushes"][1]["carried"] = Json::array();
+  EXPECT_EQ(only_problem(document), "/pushes/1/carried: must be a non-empty array of object ids, got []");
+  document = valid_plan_json_v2();
+  document["pushes"][1]["carried"] = Json::array({"e", 4});
+  EXPECT_EQ(only_problem(document), "/pushes/1/carried/1: must be a string, got 4");
+  document = valid_plan_json_v2();
+  document["pushes"][1]["carried"] = Json::array({"e", "f", "e"});
+  EXPECT_EQ(only_problem(document), "/pushes/1/carried/2: must not repeat an id, got \"e\"");
+  document = valid_plan_json_v2();
+  document["pushes"][2].erase("distance");
+  EXPECT_EQ(only_problem(document), "/pushes/2/distance: is required, got nothing");
+  document = valid_plan_json_v2();
+  document["pushes"][1]["distance"] = 0.2;
+  EXPECT_EQ(only_problem(document), "/pushes/1/distance: only a relocation has a distance, got 0.2");
+  document = valid_plan_json_v2();
+  document["pushes"][2]["distance"] = 0.0;
+  EXPECT_EQ(only_problem(document), "/pushes/2/distance: must be > 0 (metres), got 0.0");
+  document = valid_plan_json_v2();
+  document["pushes"][2]["distance"] = "far";
+  EXPECT_EQ(only_problem(document), "/pushes/2/distance: must be a finite number, got \"far\"");
+}
+
+TEST(PlanJsonProblems, VersionTwoStats) {
+  Json document = valid_plan_json_v2();
+  document["stats"]["bound"] = "patience";
+  EXPECT_EQ(only_problem(document),
+            "/stats/bound: must be null or one of \"depth\", \"nodes\", \"relocations\", got \"patience\"");
+  document = valid_plan_json_v2();
+  document["stats"]["search_nodes"] = -3;
+  EXPECT_EQ(only_problem(document), "/stats/search_nodes: must be a non-negative integer, got -3");
+  document = valid_plan_json_v2();
+  document["stats"]["bound"] = nullptr;
+  EXPECT_EQ(plan_from_json(document, "plan.json").stats.bound, std::nullopt);
 }
 
 TEST(PlanJsonProblems, UnknownKeysAtEveryLevel) {

@@ -1,4 +1,4 @@
-// The file names of the plan's enums (ARCHITECTURE.md, "Plan"): one table per
+// The file names of the plan's enums (docs/formats.md, "Plan"): one table per
 // enum, read both ways, so that a name and its value cannot drift apart.
 
 #include "terraclean/planning/plan.hpp"
@@ -12,10 +12,17 @@ namespace {
 template <typename Enum, std::size_t N>
 using NameTable = std::array<std::pair<Enum, std::string_view>, N>;
 
-constexpr NameTable<Algorithm, 3> kAlgorithmNames{{
+constexpr NameTable<Algorithm, 4> kAlgorithmNames{{
     {Algorithm::single_object, "single_object"},
     {Algorithm::minimal, "minimal"},
     {Algorithm::primitive, "primitive"},
+    {Algorithm::extended, "extended"},
+}};
+
+constexpr NameTable<PushKind, 3> kPushKindNames{{
+    {PushKind::out, "out"},
+    {PushKind::group, "group"},
+    {PushKind::relocate, "relocate"},
 }};
 
 constexpr NameTable<Outcome, 3> kOutcomeNames{{
@@ -52,10 +59,12 @@ std::optional<Enum> value_of(const NameTable<Enum, N>& table, std::string_view n
 }  // namespace
 
 std::string_view to_string(Algorithm algorithm) { return name_of(kAlgorithmNames, algorithm); }
+std::string_view to_string(PushKind kind) { return name_of(kPushKindNames, kind); }
 std::string_view to_string(Outcome outcome) { return name_of(kOutcomeNames, outcome); }
 std::string_view to_string(FailureReason reason) { return name_of(kReasonNames, reason); }
 
 std::optional<Algorithm> algorithm_from_string(std::string_view name) { return value_of(kAlgorithmNames, name); }
+std::optional<PushKind> push_kind_from_string(std::string_view name) { return value_of(kPushKindNames, name); }
 std::optional<Outcome> outcome_from_string(std::string_view name) { return value_of(kOutcomeNames, name); }
 std::optional<FailureReason> failure_reason_from_string(std::string_view name) {
   return value_of(kReasonNames, name);

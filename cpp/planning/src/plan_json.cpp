@@ -1,4 +1,5 @@
-// The plan file format `terraclean-plan` version 1 (ARCHITECTURE.md, "Plan").
+// The plan file format `terraclean-plan` (docs/formats.md, "Plan"): version 2
+// is written, versions 1 and 2 are read.
 //
 // Writing gives every field in the documented order, in the project's JSON
 // layout, whose numbers are the shortest text that reads back to the same
@@ -8,9 +9,13 @@
 // every problem with the JSON pointer of the value at fault, and throws them
 // together as one scenario::ScenarioError. Every key is required except
 // "stats", whose counters each default to zero; unknown keys are errors.
+// Version 1 has no push kinds: every push is an out push, and "kind",
+// "carried" and "distance" are unknown keys there.
 
 #include "terraclean/planning/plan_json.hpp"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <initializer_list>
 #include <optional>
@@ -31,6 +36,9 @@ using scenario::Problem;
 using scenario::ScenarioError;
 using scenario::pointer_key;
 using scenario::value_text;
+
+/// The names of PlanStats::bound.
+constexpr std::array<std::string_view, 3> kSearchBounds{"depth", "nodes", "relocations"};
 
 // ---------------------------------------------------------------- writing --
 
@@ -54,7 +62,8 @@ Json push_json(const Push& push, const std::string& path) {
   for (std::size_t i = 0; i < push.path.size(); ++i) {
     route.push_back(point_json(push.path[i], path + "/path/" + std::to_string(i)));
   }
-  return {{"object", push.object},
+  Json written = {{"object", push.object},
+          {"kind", to_string(push.kind)},
           {"direction", finite(push.direction, path + "/direction")},
           {"rotation", finite(push.rotation, path + "/rotation")},
           {"start", point_json(push.start, path + "/start")},
@@ -64,6 +73,13 @@ Json push_json(const Push& push, const std::string& path) {
           {"path", std::move(route)},
           {"object_final", point_json(push.object_final, path + "/object_final")},
           {"robot_final", point_json(push.robot_final, path + "/robot_final")}};
+  if (push.kind == PushKind::group) {
+    written["carried"] = push.carried;
+  }
+  if (push.kind == PushKind::relocate) {
+    written["distance"] = finite(push.distance, path + "/distance");
+  }
+  return written;
 }
 
 // ---------------------------------------------------------------- reading --
@@ -165,12 +181,17 @@ class Reader {
             std::initializer_list<Enum> all, Enum& out) {
     const std::optional<Enum> read =
         value.is_string() ? from_string(value.get_ref<const std::string&>()) : std::nullopt;
-    if (!read) {
+    if (!read || std::find(all.begin(), all.end(), *read) == all.end()) {
       fail(path, "must be one of " + quoted_names(all), value_text(value));
       return;
     }
     out = *read;
   }
+
+  /// The version the document says, 1 or 2; 0 when it is missing or wrong,
+  /// and then the rest is read as either, so that only the version is
+  /// reported.
+  int version = 0;
 
   void header(const Json& document) {
     if (const Json* format = member(document, "", "format")) {
@@ -178,20 +199,35 @@ class Reader {
         fail("/format", "must be \"" + std::string(kPlanFormat) + "\"", value_text(*format));
       }
     }
-    if (const Json* version = member(document, "", "version")) {
-      if (!version->is_number() || version->get<double>() != kPlanVersion) {
-        fail("/version", "must be " + std::to_string(kPlanVersion), value_text(*version));
+    if (const Json* value = member(document, "", "version")) {
+      if (value->is_number() && (value->get<double>() == 1.0 || value->get<double>() == 2.0)) {
+        version = static_cast<int>(value->get<double>());
+      } else {
+        fail("/version", "must be 1 or 2", value_text(*value));
       }
     }
   }
 
   Push push(const Json& value, const std::string& path) {
     Push push;
+    const bool kinds = version != 1;
     if (!object(value, path,
-                {"object", "direction", "rotation", "start", "corridor", "path", "object_final", "robot_final"})) {
+                kinds ? std::initializer_list<std::string_view>{"object", "kind", "direction", "rotation", "start",
+                                                                "corridor", "path", "object_final", "robot_final",
+                                                                "carried", "distance"}
+                      : std::initializer_list<std::string_view>{"object", "direction", "rotation", "start",
+                                                                "corridor", "path", "object_final",
+                                                                "robot_final"})) {
       return push;
     }
     if (const Json* id = member(value, path, "object")) text(*id, path + "/object", push.object);
+    if (kinds) {
+      if (const Json* kind = member(value, path, "kind", version == 2)) {
+        name(*kind, path + "/kind", &push_kind_from_string, {PushKind::out, PushKind::group, PushKind::relocate},
+             push.kind);
+      }
+      kind_fields(value, path, push);
+    }
     if (const Json* direction = member(value, path, "direction")) number(*direction, path + "/direction", push.direction);
     if (const Json* rotation = member(value, path, "rotation")) number(*rotation, path + "/rotation", push.rotation);
     if (const Json* start = member(value, path, "start")) point(*start, path + "/start", push.start);
@@ -217,6 +253,49 @@ class Reader {
     }
     if (const Json* final = member(value, path, "robot_final")) point(*final, path + "/robot_final", push.robot_final);
     return push;
+  }
+
+  /// "carried" belongs to group pushes and "distance" to relocations, each
+  /// required there and an error elsewhere.
+  void kind_fields(const Json& value, const std::string& path, Push& push) {
+    const Json* carried = member(value, path, "carried", push.kind == PushKind::group);
+    if (carried != nullptr && push.kind != PushKind::group) {
+      fail(path + "/carried", "only a group push carries objects", value_text(*carried));
+    } else if (carried != nullptr) {
+      ids(*carried, path + "/carried", push.carried);
+    }
+    const Json* distance = member(value, path, "distance", push.kind == PushKind::relocate);
+    if (distance != nullptr && push.kind != PushKind::relocate) {
+      fail(path + "/distance", "only a relocation has a distance", value_text(*distance));
+    } else if (distance != nullptr) {
+      double read = 0.0;
+      const std::size_t before = problems.size();
+      number(*distance, path + "/distance", read);
+      if (problems.size() == before && !(read > 0.0)) {
+        fail(path + "/distance", "must be > 0 (metres)", value_text(*distance));
+      } else if (problems.size() == before) {
+        push.distance = read;
+      }
+    }
+  }
+
+  /// A non-empty array of distinct object ids.
+  void ids(const Json& value, const std::string& path, std::vector<std::string>& out) {
+    if (!value.is_array() || value.empty()) {
+      fail(path, "must be a non-empty array of object ids", value_text(value));
+      return;
+    }
+    for (std::size_t i = 0; i < value.size(); ++i) {
+      std::string id;
+      const std::size_t before = problems.size();
+      text(value[i], path + "/" + std::to_string(i), id);
+      if (problems.size() != before) continue;
+      if (std::find(out.begin(), out.end(), id) != out.end()) {
+        fail(path + "/" + std::to_string(i), "must not repeat an id", value_text(value[i]));
+        continue;
+      }
+      out.push_back(std::move(id));
+    }
   }
 
   void pushes(const Json& document, std::vector<Push>& out) {
@@ -257,7 +336,13 @@ class Reader {
 
   void stats(const Json& document, PlanStats& out) {
     const Json* value = member(document, "", "stats", /*required=*/false);
-    if (value == nullptr || !object(*value, "/stats", {"planning_ms", "astar_expansions", "decisions", "candidates"})) {
+    if (value == nullptr ||
+        !object(*value, "/stats",
+                version != 1 ? std::initializer_list<std::string_view>{"planning_ms", "astar_expansions", "decisions",
+                                                                       "candidates", "relocations", "search_nodes",
+                                                                       "bound"}
+                             : std::initializer_list<std::string_view>{"planning_ms", "astar_expansions", "decisions",
+                                                                       "candidates"})) {
       return;
     }
     if (const Json* ms = member(*value, "/stats", "planning_ms", false)) number(*ms, "/stats/planning_ms", out.planning_ms);
@@ -266,6 +351,23 @@ class Reader {
     }
     if (const Json* n = member(*value, "/stats", "decisions", false)) count(*n, "/stats/decisions", out.decisions);
     if (const Json* n = member(*value, "/stats", "candidates", false)) count(*n, "/stats/candidates", out.candidates);
+    if (version == 1) {
+      return;
+    }
+    if (const Json* n = member(*value, "/stats", "relocations", false)) count(*n, "/stats/relocations", out.relocations);
+    if (const Json* n = member(*value, "/stats", "search_nodes", false)) {
+      count(*n, "/stats/search_nodes", out.search_nodes);
+    }
+    if (const Json* bound = member(*value, "/stats", "bound", false); bound != nullptr && !bound->is_null()) {
+      const bool known = bound->is_string() && std::find(kSearchBounds.begin(), kSearchBounds.end(),
+                                                         bound->get_ref<const std::string&>()) != kSearchBounds.end();
+      if (known) {
+        out.bound = bound->get<std::string>();
+      } else {
+        fail("/stats/bound", "must be null or one of \"depth\", \"nodes\", \"relocations\"",
+             value_text(*bound));
+      }
+    }
   }
 };
 
@@ -290,7 +392,10 @@ Json plan_to_json(const Plan& plan) {
            {{"planning_ms", finite(plan.stats.planning_ms, "/stats/planning_ms")},
             {"astar_expansions", plan.stats.astar_expansions},
             {"decisions", plan.stats.decisions},
-            {"candidates", plan.stats.candidates}}}};
+            {"candidates", plan.stats.candidates},
+            {"relocations", plan.stats.relocations},
+            {"search_nodes", plan.stats.search_nodes},
+            {"bound", plan.stats.bound ? Json(*plan.stats.bound) : Json(nullptr)}}}};
 }
 
 std::string dump_plan(const Plan& plan) { return scenario::layout_json(plan_to_json(plan)); }
@@ -304,8 +409,14 @@ Plan plan_from_json(const Json& document, const std::string& source) {
   reader.object(document, "", {"format", "version", "algorithm", "outcome", "pushes", "remaining", "stats"});
   reader.header(document);
   if (const Json* algorithm = reader.member(document, "", "algorithm")) {
-    reader.name(*algorithm, "/algorithm", &algorithm_from_string,
-                {Algorithm::primitive, Algorithm::minimal, Algorithm::single_object}, plan.algorithm);
+    if (reader.version != 1) {
+      reader.name(*algorithm, "/algorithm", &algorithm_from_string,
+                  {Algorithm::primitive, Algorithm::minimal, Algorithm::single_object, Algorithm::extended},
+                  plan.algorithm);
+    } else {
+      reader.name(*algorithm, "/algorithm", &algorithm_from_string,
+                  {Algorithm::primitive, Algorithm::minimal, Algorithm::single_object}, plan.algorithm);
+    }
   }
   if (const Json* outcome = reader.member(document, "", "outcome")) {
     reader.name(*outcome, "/outcome", &outcome_from_string,

@@ -1,7 +1,7 @@
 #pragma once
-/// The plan file format `terraclean-plan` version 1 (ARCHITECTURE.md, "Plan"):
-/// canonical writing, and reading back with validation (for
-/// `terraclean render --plan`).
+/// The plan file format `terraclean-plan` (docs/formats.md, "Plan"):
+/// canonical writing of version 2, and reading back versions 1 and 2 with
+/// validation (for `terraclean render --plan`).
 
 #include <nlohmann/json.hpp>
 #include <string>
@@ -12,7 +12,8 @@
 namespace terraclean::planning {
 
 inline constexpr std::string_view kPlanFormat = "terraclean-plan";
-inline constexpr int kPlanVersion = 1;
+/// The version written. Version 1 (the paper's out pushes only) is still read.
+inline constexpr int kPlanVersion = 2;
 
 /// The plan as a JSON document, keys in the documented order.
 nlohmann::ordered_json plan_to_json(const Plan& plan);
@@ -21,9 +22,11 @@ nlohmann::ordered_json plan_to_json(const Plan& plan);
 /// with a final newline.
 std::string dump_plan(const Plan& plan);
 
-/// Reads a plan document. Throws scenario::ScenarioError listing every
-/// problem by JSON path: wrong types, unknown keys, format and version,
-/// non-finite numbers, unknown enum names.
+/// Reads a plan document of version 1 or 2. Throws scenario::ScenarioError
+/// listing every problem by JSON path: wrong types, unknown keys, format and
+/// version, non-finite numbers, unknown enum names, and in version 2 a kind's
+/// fields on the wrong kind ("carried" off a group push, "distance" off a
+/// relocation) or missing from the right one.
 Plan plan_from_json(const nlohmann::ordered_json& document, const std::string& source);
 
 /// Parses plan text; malformed JSON gives a problem at "line L, column C".
