@@ -1,4 +1,5 @@
-// `terraclean plan FILE`: Algorithm 3 (or 1, 2) with the kinematic push model.
+// `terraclean plan FILE`: Algorithm 3 (or 1, 2, or the extended planner) with
+// the kinematic push model.
 
 #include <iostream>
 #include <numbers>
@@ -21,7 +22,7 @@ struct PlanArguments {
   bool json = false;
   std::string output;
   std::string image;
-  int algorithm = 3;
+  std::string algorithm = "3";
   double angle_step_deg = 5.0;
   double grid = 0.0;
   bool quiet = false;
@@ -30,7 +31,8 @@ struct PlanArguments {
 int run_plan(const PlanArguments& args) {
   const scenario::Scenario loaded = scenario::load_scenario(args.scenario);
   planning::PlannerConfig config;
-  config.algorithm = static_cast<planning::Algorithm>(args.algorithm);
+  config.algorithm = args.algorithm == "extended" ? planning::Algorithm::extended
+                                                  : static_cast<planning::Algorithm>(std::stoi(args.algorithm));
   config.angle_step = args.angle_step_deg * std::numbers::pi / 180.0;
   config.grid_resolution = args.grid;
   planning::Planner planner(config);
@@ -66,14 +68,18 @@ int run_plan(const PlanArguments& args) {
 
 void add_plan_command(CLI::App& app, int& status) {
   auto* command = app.add_subcommand(
-      "plan", "Plan the pushes that clear a scenario (the paper's Algorithm 3, or 1 or 2); exit 1 if impossible");
+      "plan",
+      "Plan the pushes that clear a scenario (the paper's Algorithm 3, or 1, 2, or extended); exit 1 if impossible");
   auto args = std::make_shared<PlanArguments>();
   command->add_option("FILE", args->scenario, "Scenario file or built-in example name")->required();
   command->add_flag("--json", args->json, "Print the plan as JSON (terraclean-plan) instead of a summary");
   command->add_option("-o,--output", args->output, "Write the plan JSON to this file");
   command->add_option("--image", args->image, "Draw the plan over the scenario into this PNG");
-  command->add_option("--algorithm", args->algorithm, "1: one object, 2: minimal corridors, 3: rotating search")
-      ->check(CLI::Range(1, 3))
+  command
+      ->add_option("--algorithm", args->algorithm,
+                   "1: one object, 2: minimal corridors, 3: rotating search (the paper's), extended: beyond the "
+                   "paper, with group and relocation pushes chosen by time")
+      ->check(CLI::IsMember({"1", "2", "3", "extended"}))
       ->capture_default_str();
   command->add_option("--angle-step", args->angle_step_deg, "Step of the rotating corridor search [deg], in (0, 180]")
       ->check(CLI::Range(1e-3, 180.0))

@@ -7,6 +7,12 @@ add_library(terraclean_planning
   src/occupancy_grid.cpp
   src/grid_astar.cpp
   src/path_finder.cpp
+  src/free_components.cpp
+  src/planning_state.cpp
+  src/push_conditions.cpp
+  src/push_time.cpp
+  src/relocation_search.cpp
+  src/extended_planner.cpp
   src/planner.cpp
   src/naive_push.cpp
   src/plan_summary.cpp)

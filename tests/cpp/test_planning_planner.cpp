@@ -289,8 +289,32 @@ TEST(Planner, ConfigurationOutOfRangeIsRejected) {
   config.grid_resolution = std::nan("");
   EXPECT_THROW(Planner{config}, std::invalid_argument);
   config = {};
-  config.algorithm = static_cast<Algorithm>(4);
+  config.algorithm = static_cast<Algorithm>(5);
   EXPECT_THROW(Planner{config}, std::invalid_argument);
+}
+
+TEST(Planner, ExtendedSettingsOutOfRangeAreRejectedByName) {
+  const auto message = [](const auto& change) {
+    PlannerConfig config;
+    config.algorithm = Algorithm::extended;
+    change(config.extended);
+    try {
+      Planner planner(config);
+    } catch (const std::invalid_argument& error) {
+      return std::string(error.what());
+    }
+    return std::string("accepted");
+  };
+  EXPECT_EQ(message([](ExtendedConfig& c) { c.time.drive_speed = 0.0; }),
+            "extended.time.drive_speed must be > 0, got 0");
+  EXPECT_EQ(message([](ExtendedConfig& c) { c.carried_credit = -1.0; }), "extended.carried_credit must be >= 0, got -1");
+  EXPECT_EQ(message([](ExtendedConfig& c) { c.compared_objects = 0; }), "extended.compared_objects must be > 0, got 0");
+  EXPECT_EQ(message([](ExtendedConfig& c) { c.max_nodes = 0; }), "extended.max_nodes must be > 0, got 0");
+  EXPECT_EQ(message([](ExtendedConfig& c) { c.relocation_distances = {2.0, 1.0}; }),
+            "extended.relocation_distances must be increasing multiples of R_MR > 0, got 1 after 2");
+  EXPECT_EQ(message([](ExtendedConfig& c) { c.relocation_distances.clear(); }),
+            "extended.relocation_distances must not be empty");
+  EXPECT_EQ(message([](ExtendedConfig&) {}), "accepted");
 }
 
 TEST(Planner, DefaultGridIsOneCentimetreOrScaleOver200WithinALimit) {

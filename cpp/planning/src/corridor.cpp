@@ -53,3 +53,30 @@ double wrap_angle(double angle) {
 }
 
 }  // namespace terraclean::planning
+
+namespace terraclean::planning {
+
+// Both senses alternately, counter-clockwise first: the first clear corridor
+// found is then the one closest in angle to T_min, so the shortest nearby
+// push, and a neighbour that blocks T_min on one side does not send the
+// search the long way round. The paper rotates until the search "returns to
+// T_min"; alternating covers the same full turn.
+std::vector<double> rotation_order(double step) {
+  std::vector<double> rotations{0.0};
+  constexpr double kTolerance = 1e-9;
+  for (int k = 1;; ++k) {
+    const double angle = k * step;
+    if (angle < std::numbers::pi - kTolerance) {
+      rotations.push_back(angle);
+      rotations.push_back(-angle);
+    } else {
+      if (angle <= std::numbers::pi + kTolerance) {
+        rotations.push_back(std::numbers::pi);
+      }
+      break;
+    }
+  }
+  return rotations;
+}
+
+}  // namespace terraclean::planning

@@ -11,6 +11,8 @@ void ObjectIndex::reset(std::span<const Disc> discs, double cell_size) {
   discs_.assign(discs.begin(), discs.end());
   alive_.assign(discs_.size(), 1);
   seen_.assign(discs_.size(), 0);
+  moved_.assign(discs_.size(), 0);
+  wanderers_.clear();
   stamp_ = 0;
   max_radius_ = 0.0;
   Vec2 low(0.0, 0.0);
@@ -51,6 +53,14 @@ void ObjectIndex::reset(std::span<const Disc> discs, double cell_size) {
   }
 }
 
+void ObjectIndex::move(std::size_t index, const Vec2& center) {
+  discs_[index].center = center;
+  if (moved_[index] == 0) {
+    moved_[index] = 1;
+    wanderers_.push_back(index);
+  }
+}
+
 int ObjectIndex::column(double x) const {
   const double cell = std::floor((x - origin_.x()) / cell_);
   return static_cast<int>(std::clamp(cell, 0.0, static_cast<double>(columns_ - 1)));
@@ -64,8 +74,22 @@ int ObjectIndex::row(double y) const {
 template <typename Test>
 std::optional<std::size_t> ObjectIndex::first_along(const Vec2& a, const Vec2& b, double pad,
                                                     std::optional<std::size_t> except, const Test& meets) {
+  std::optional<std::size_t> found;
+  visit_along(a, b, pad, except, [&](std::size_t i) {
+    if (meets(discs_[i])) {
+      found = i;
+      return true;
+    }
+    return false;
+  });
+  return found;
+}
+
+template <typename Visit>
+void ObjectIndex::visit_along(const Vec2& a, const Vec2& b, double pad, std::optional<std::size_t> except,
+                              const Visit& visit) {
   if (discs_.empty()) {
-    return std::nullopt;
+    return;
   }
   if (++stamp_ == 0) {  // wrapped: forget every old stamp
     std::fill(seen_.begin(), seen_.end(), 0);
@@ -89,18 +113,25 @@ std::optional<std::size_t> ObjectIndex::first_along(const Vec2& a, const Vec2& b
                                    static_cast<std::size_t>(x);
         for (std::size_t m = bucket_start_[bucket]; m < bucket_start_[bucket + 1]; ++m) {
           const std::size_t i = members_[m];
-          if (seen_[i] == stamp_ || alive_[i] == 0 || (except && *except == i)) {
+          if (seen_[i] == stamp_ || alive_[i] == 0 || moved_[i] != 0 || (except && *except == i)) {
             continue;
           }
           seen_[i] = stamp_;
-          if (meets(discs_[i])) {
-            return i;
+          if (visit(i)) {
+            return;
           }
         }
       }
     }
   }
-  return std::nullopt;
+  for (const std::size_t i : wanderers_) {
+    if (seen_[i] != stamp_ && alive_[i] != 0 && !(except && *except == i)) {
+      seen_[i] = stamp_;
+      if (visit(i)) {
+        return;
+      }
+    }
+  }
 }
 
 std::optional<std::size_t> ObjectIndex::disc_meets(const Disc& query, std::optional<std::size_t> except) {
@@ -121,6 +152,36 @@ std::optional<std::size_t> ObjectIndex::sweep_meets(const Vec2& a, const Vec2& b
                                                     std::optional<std::size_t> except) {
   return first_along(a, b, radius, except,
                      [&](const Disc& other) { return !geometry::swept_disc_clear(a, b, radius, other); });
+}
+
+
+void ObjectIndex::visit_meeting(const geometry::OrientedRect& rectangle, std::optional<std::size_t> except,
+                                const std::function<bool(std::size_t)>& visit) {
+  const Vec2 half_axis = rectangle.axis() * (0.5 * rectangle.length());
+  visit_along(rectangle.center() - half_axis, rectangle.center() + half_axis, 0.5 * rectangle.width(), except,
+              [&](std::size_t i) { return rectangle.intersects(discs_[i]) && visit(i); });
+}
+
+void ObjectIndex::rectangle_all(const geometry::OrientedRect& rectangle, std::optional<std::size_t> except,
+                                std::vector<std::size_t>& out) {
+  const Vec2 half_axis = rectangle.axis() * (0.5 * rectangle.length());
+  visit_along(rectangle.center() - half_axis, rectangle.center() + half_axis, 0.5 * rectangle.width(), except,
+              [&](std::size_t i) {
+                if (rectangle.intersects(discs_[i])) {
+                  out.push_back(i);
+                }
+                return false;
+              });
+}
+
+void ObjectIndex::disc_all(const Disc& query, std::optional<std::size_t> except, std::vector<std::size_t>& out) {
+  visit_along(query.center, query.center, query.radius, except, [&](std::size_t i) {
+    const double reach = query.radius + discs_[i].radius;
+    if ((discs_[i].center - query.center).squaredNorm() < reach * reach) {
+      out.push_back(i);
+    }
+    return false;
+  });
 }
 
 }  // namespace terraclean::planning

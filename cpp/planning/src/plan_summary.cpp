@@ -36,9 +36,18 @@ std::string summarize(const Plan& plan) {
     const Push& push = plan.pushes[k];
     const double length = path_length(push.path);
     travelled += length;
-    text << format("  %3zu. %-12s heading %7.1f deg, rotation %+7.1f deg, path %.3f m in %zu segment%s\n", k + 1,
+    text << format("  %3zu. %-12s heading %7.1f deg, rotation %+7.1f deg, path %.3f m in %zu segment%s", k + 1,
                    push.object.c_str(), degrees(push.direction), degrees(push.rotation), length,
                    push.path.size() - 1, push.path.size() == 2 ? "" : "s");
+    if (push.kind == PushKind::relocate) {
+      text << format(", relocated %.3f m", push.distance);
+    } else if (push.kind == PushKind::group) {
+      text << ", carrying";
+      for (const std::string& id : push.carried) {
+        text << ' ' << id;
+      }
+    }
+    text << '\n';
   }
   for (const Remaining& left : plan.remaining) {
     text << format("       %-12s left: %s\n", left.object.c_str(), std::string(to_string(left.reason)).c_str());
@@ -46,6 +55,13 @@ std::string summarize(const Plan& plan) {
   text << format("robot travel to start places %.3f m; planning %.2f ms, %zu decisions, %zu corridors tried, %zu A* expansions\n",
                  travelled, plan.stats.planning_ms, plan.stats.decisions, plan.stats.candidates,
                  plan.stats.astar_expansions);
+  if (plan.algorithm == Algorithm::extended) {
+    text << format("relocations %zu, relocation search %zu states", plan.stats.relocations, plan.stats.search_nodes);
+    if (plan.stats.bound) {
+      text << "; the search's " << *plan.stats.bound << " bound ran out";
+    }
+    text << '\n';
+  }
   return text.str();
 }
 

@@ -6,39 +6,13 @@
 #include <utility>
 
 #include "terraclean/planning/corridor.hpp"
+#include "terraclean/planning/extended_planner.hpp"
 #include "terraclean/planning/kinematic_push.hpp"
-#include "terraclean/planning/object_index.hpp"
-#include "terraclean/planning/path_finder.hpp"
+#include "terraclean/planning/planning_state.hpp"
 
 namespace terraclean::planning {
 
 namespace {
-
-/// Rotations [rad] tried around the minimal corridor, in order: 0, +step,
-/// -step, +2 step, ... up to half a turn, which is tried once.
-///
-/// Both senses alternately, counter-clockwise first: the first clear corridor
-/// found is then the one closest in angle to T_min, so the shortest nearby
-/// push, and a neighbour that blocks T_min on one side does not send the
-/// search the long way round. The paper rotates until the search "returns to
-/// T_min"; alternating covers the same full turn.
-std::vector<double> rotation_order(double step) {
-  std::vector<double> rotations{0.0};
-  constexpr double kTolerance = 1e-9;
-  for (int k = 1;; ++k) {
-    const double angle = k * step;
-    if (angle < std::numbers::pi - kTolerance) {
-      rotations.push_back(angle);
-      rotations.push_back(-angle);
-    } else {
-      if (angle <= std::numbers::pi + kTolerance) {
-        rotations.push_back(std::numbers::pi);
-      }
-      break;
-    }
-  }
-  return rotations;
-}
 
 double polyline_length(const std::vector<Vec2>& points) {
   double length = 0.0;
@@ -53,6 +27,42 @@ std::string describe_number(double value) {
   text.precision(4);
   text << value;
   return text.str();
+}
+
+/// Throws std::invalid_argument naming the setting of `config` out of range.
+void check_extended(const ExtendedConfig& config) {
+  const auto require = [](bool ok, const std::string& message) {
+    if (!ok) throw std::invalid_argument("extended." + message);
+  };
+  const PushTimeModel& time = config.time;
+  for (const auto& [value, name] : {std::pair{time.drive_speed, "time.drive_speed"},
+                                    std::pair{time.turn_rate, "time.turn_rate"},
+                                    std::pair{time.push_speed, "time.push_speed"}}) {
+    require(std::isfinite(value) && value > 0.0, std::string(name) + " must be > 0, got " + describe_number(value));
+  }
+  for (const auto& [value, name] : {std::pair{time.arrive_time, "time.arrive_time"},
+                                    std::pair{time.turn_settle, "time.turn_settle"},
+                                    std::pair{time.turn_free, "time.turn_free"},
+                                    std::pair{time.relocate_stop, "time.relocate_stop"},
+                                    std::pair{time.back_off_time, "time.back_off_time"},
+                                    std::pair{config.carried_credit, "carried_credit"}}) {
+    require(std::isfinite(value) && value >= 0.0, std::string(name) + " must be >= 0, got " + describe_number(value));
+  }
+  require(config.compared_objects > 0, "compared_objects must be > 0, got 0");
+  require(config.path_searches > 0, "path_searches must be > 0, got 0");
+  require(config.max_depth > 0, "max_depth must be > 0, got 0");
+  require(config.max_nodes > 0, "max_nodes must be > 0, got 0");
+  require(config.relocation_headings > 0, "relocation_headings must be > 0, got 0");
+  require(config.tests_per_state > 0, "tests_per_state must be > 0, got 0");
+  require(config.beam > 0, "beam must be > 0, got 0");
+  require(!config.relocation_distances.empty(), "relocation_distances must not be empty");
+  double previous = 0.0;
+  for (const double multiple : config.relocation_distances) {
+    require(std::isfinite(multiple) && multiple > previous,
+            "relocation_distances must be increasing multiples of R_MR > 0, got " + describe_number(multiple) +
+                " after " + describe_number(previous));
+    previous = multiple;
+  }
 }
 
 }  // namespace
@@ -71,41 +81,29 @@ StopRequest stop_after(std::chrono::steady_clock::duration budget) {
   return [deadline] { return std::chrono::steady_clock::now() >= deadline; };
 }
 
-/// The state of one planning run: the objects still on the territory, the
-/// robot's position, and the reusable search structures.
+/// The state of one planning run (the objects still on the territory, the
+/// robot's position, the reusable search structures) and its decisions.
 class Planner::Session {
  public:
-  explicit Session(const PlannerConfig& config) : config_(config), rotations_(rotation_order(config.angle_step)) {}
+  explicit Session(const PlannerConfig& config)
+      : config_(config),
+        rotations_(rotation_order(config.angle_step)),
+        extended_(config.extended, config.angle_step) {}
 
   void reset(const World& world, const scenario::Robot& robot) {
-    territory_ = &world.territory;
-    objects_ = world.objects;
-    robot_ = robot;
-    position_ = robot.pose.position;
-    discs_.clear();
-    double largest = 0.0;
-    for (const auto& object : objects_) {
-      discs_.push_back(object.disc());
-      largest = std::max(largest, object.radius);
-    }
-    index_.reset(discs_, 2.0 * (robot.maneuver_radius + largest));
-    for (std::size_t i = 0; i < discs_.size(); ++i) {
-      if (world.territory.disc_outside(discs_[i])) {
-        index_.remove(i);  // already cleared
-      }
-    }
     const double resolution =
         config_.grid_resolution > 0.0 ? config_.grid_resolution : default_grid_resolution(world.territory);
-    finder_.reset(world.territory, robot.circumradius(), resolution);
-    pusher_ = {robot.circumradius(), 0.5 * robot.footprint.length};
+    state_.reset(world.territory, world.objects, robot, resolution, config_.astar_weight);
   }
+
+  void begin_run() { extended_.begin_run(); }
 
   /// Throws PreconditionError unless Algorithm 1 or 2 may run on the current state.
   void check_preconditions() {
     if (!config_.check_preconditions) {
       return;
     }
-    const std::vector<std::size_t> alive = alive_objects();
+    const std::vector<std::size_t> alive = state_.alive_objects();
     if (config_.algorithm == Algorithm::single_object && alive.size() != 1) {
       throw PreconditionError("one_object", "Algorithm 1 needs exactly one object on the territory, found " +
                                                 std::to_string(alive.size()));
@@ -113,29 +111,33 @@ class Planner::Session {
     if (config_.algorithm != Algorithm::minimal) {
       return;
     }
-    const double spacing = 2.0 * robot_.maneuver_radius;
+    const double spacing = 2.0 * state_.maneuver_radius();
     for (const std::size_t i : alive) {
-      const Disc& disc = discs_[i];
-      if (const auto other = index_.disc_meets({disc.center, disc.radius + spacing}, i)) {
-        const Disc& near = discs_[*other];
-        throw PreconditionError("spacing", "objects " + objects_[i].id + " and " + objects_[*other].id + " are " +
+      const Disc& disc = state_.disc(i);
+      if (const auto other = state_.index().disc_meets({disc.center, disc.radius + spacing}, i)) {
+        const Disc& near = state_.disc(*other);
+        throw PreconditionError("spacing", "objects " + state_.id(i) + " and " + state_.id(*other) + " are " +
                                                describe_number((near.center - disc.center).norm() - disc.radius -
                                                                near.radius) +
                                                " m apart, less than 2 R_MR = " + describe_number(spacing) + " m");
       }
-      const auto corridor = corridor_along(*territory_, disc, minimal_corridor_heading(*territory_, disc.center),
-                                           robot_.maneuver_radius);
-      if (const auto blocker = index_.rectangle_meets(corridor->rectangle(), i)) {
-        throw PreconditionError("clear_minimal_corridors", "the minimal corridor of " + objects_[i].id +
-                                                               " meets " + objects_[*blocker].id);
+      const auto corridor = corridor_along(state_.territory(), disc,
+                                           minimal_corridor_heading(state_.territory(), disc.center),
+                                           state_.maneuver_radius());
+      if (const auto blocker = state_.index().rectangle_meets(corridor->rectangle(), i)) {
+        throw PreconditionError("clear_minimal_corridors", "the minimal corridor of " + state_.id(i) +
+                                                               " meets " + state_.id(*blocker));
       }
     }
   }
 
   Decision decide(const StopRequest& stop, bool& stopped) {
+    if (config_.algorithm == Algorithm::extended) {
+      return extended_.decide(state_, stop, stopped);
+    }
     Decision decision;
-    const std::size_t expansions_before = finder_.expansions();
-    const std::vector<std::size_t> order = objects_by_distance();
+    const std::size_t expansions_before = state_.finder().expansions();
+    const std::vector<std::size_t> order = state_.by_distance();
     double best_cost = 0.0;
     for (std::size_t rank = 0; rank < order.size(); ++rank) {
       if (stop && stop()) {
@@ -160,30 +162,34 @@ class Planner::Session {
         }
         continue;
       }
-      decision.failures.push_back({objects_[i].id, reason});
+      decision.failures.push_back({state_.id(i), reason});
     }
-    decision.astar_expansions = finder_.expansions() - expansions_before;
+    decision.astar_expansions = state_.finder().expansions() - expansions_before;
     return decision;
   }
 
-  /// After a push: the object is gone and the robot stands behind it.
-  void apply(const Decision& decision) {
-    index_.remove(decision.object_index);
-    finder_.object_removed(discs_[decision.object_index]);
-    position_ = decision.push->robot_final;
+  /// After a push: the object is gone (or moved) and the robot stands behind it.
+  void apply(const Decision& decision) { state_.apply(decision.object_index, *decision.push); }
+
+  std::size_t alive_count() const { return state_.alive_count(); }
+  /// Ids of the objects still on the territory, in the scenario's order.
+  std::vector<std::string> alive_ids() const {
+    std::vector<std::string> ids;
+    for (const std::size_t i : state_.alive_objects()) {
+      ids.push_back(state_.id(i));
+    }
+    return ids;
   }
 
-  std::size_t alive_count() const { return alive_objects().size(); }
-
   CandidateResult examine(const Candidate& candidate) {
-    if (candidate.object_index >= discs_.size()) {
+    if (candidate.object_index >= state_.size()) {
       throw std::out_of_range("candidate object index " + std::to_string(candidate.object_index) +
-                              " is outside the world's " + std::to_string(discs_.size()) + " objects");
+                              " is outside the world's " + std::to_string(state_.size()) + " objects");
     }
     CandidateResult result;
     const std::size_t i = candidate.object_index;
-    if (index_.alive(i)) {
-      const double minimal = minimal_corridor_heading(*territory_, discs_[i].center);
+    if (state_.alive(i)) {
+      const double minimal = minimal_corridor_heading(state_.territory(), state_.disc(i).center);
       // Pushes report their rotation in [-pi, pi].
       const double rotation = std::remainder(candidate.rotation, 2.0 * std::numbers::pi);
       result.push = try_candidate(i, minimal, rotation, result.failure);
@@ -192,39 +198,12 @@ class Planner::Session {
   }
 
  private:
-  std::vector<std::size_t> alive_objects() const {
-    std::vector<std::size_t> alive;
-    for (std::size_t i = 0; i < discs_.size(); ++i) {
-      if (index_.alive(i)) {
-        alive.push_back(i);
-      }
-    }
-    return alive;
-  }
-
-  /// Steps 1-2 and 7: objects by distance d_i from the robot, nearest first
-  /// (ties by their order in the scenario).
-  std::vector<std::size_t> objects_by_distance() const {
-    std::vector<std::pair<double, std::size_t>> by_distance;
-    for (const std::size_t i : alive_objects()) {
-      by_distance.emplace_back((discs_[i].center - position_).squaredNorm(), i);
-    }
-    std::sort(by_distance.begin(), by_distance.end());
-    std::vector<std::size_t> order;
-    order.reserve(by_distance.size());
-    for (const auto& entry : by_distance) {
-      order.push_back(entry.second);
-    }
-    return order;
-  }
-
   /// Steps 3-9 for object i: T_min, then the rotating search. Returns the
   /// first candidate that meets Conditions 1-3, or sets `reason` to the
   /// failure of the candidate that came closest (the last condition any
   /// candidate reached).
   std::optional<Push> search(std::size_t i, bool only_minimal, FailureReason& reason, std::size_t& candidates) {
-    const Disc& disc = discs_[i];
-    const double minimal = minimal_corridor_heading(*territory_, disc.center);
+    const double minimal = minimal_corridor_heading(state_.territory(), state_.disc(i).center);
     bool any_failure = false;
     for (const double rotation : rotations_) {
       ++candidates;
@@ -242,38 +221,40 @@ class Planner::Session {
   }
 
   std::optional<Push> try_candidate(std::size_t i, double minimal, double rotation, FailureReason& failure) {
-    const Disc& disc = discs_[i];
-    const auto corridor = corridor_along(*territory_, disc, minimal + rotation, robot_.maneuver_radius);
+    const Disc& disc = state_.disc(i);
+    const geometry::ConvexRegion& territory = state_.territory();
+    const double maneuver = state_.maneuver_radius();
+    const auto corridor = corridor_along(territory, disc, minimal + rotation, maneuver);
     // Condition 1: a clear corridor.
-    if (!corridor || index_.rectangle_meets(corridor->rectangle(), i)) {
+    if (!corridor || state_.index().rectangle_meets(corridor->rectangle(), i)) {
       failure = FailureReason::no_clear_corridor;
       return std::nullopt;
     }
     // Condition 2: F_MR at the start place inside A and free of objects.
-    const Vec2 start = start_place(disc, corridor->direction, robot_.maneuver_radius);
-    const Disc maneuver_area{start, robot_.maneuver_radius};
-    if (!territory_->contains_disc(maneuver_area)) {
+    const Vec2 start = start_place(disc, corridor->direction, maneuver);
+    const Disc maneuver_area{start, maneuver};
+    if (!territory.contains_disc(maneuver_area)) {
       failure = FailureReason::start_outside;
       return std::nullopt;
     }
-    if (index_.disc_meets(maneuver_area, i)) {
+    if (state_.index().disc_meets(maneuver_area, i)) {
       failure = FailureReason::start_blocked;
       return std::nullopt;
     }
     // A push that would carry the robot's centre out is not a valid push.
-    const auto pushed = kinematic_push(*territory_, disc, corridor->direction, start, pusher_);
+    const auto pushed = kinematic_push(territory, disc, corridor->direction, start, state_.pusher());
     if (!pushed) {
       failure = FailureReason::no_clear_corridor;
       return std::nullopt;
     }
     // Condition 3: a path to the start place.
-    auto path = finder_.find(position_, start, index_);
+    auto path = state_.finder().find(state_.position(), start, state_.index());
     if (!path) {
       failure = FailureReason::no_path;
       return std::nullopt;
     }
     Push push;
-    push.object = objects_[i].id;
+    push.object = state_.id(i);
     push.direction = corridor->heading;
     push.rotation = rotation;
     push.start = start;
@@ -287,14 +268,8 @@ class Planner::Session {
 
   PlannerConfig config_;
   std::vector<double> rotations_;
-  const geometry::ConvexRegion* territory_ = nullptr;
-  std::span<const scenario::Object> objects_;
-  scenario::Robot robot_;
-  Vec2 position_{0.0, 0.0};
-  std::vector<Disc> discs_;
-  ObjectIndex index_;
-  PathFinder finder_;
-  PushingRobot pusher_;
+  PlanningState state_;
+  ExtendedPlanner extended_;
 };
 
 Planner::Planner(PlannerConfig config) : config_(config) {
@@ -306,10 +281,14 @@ Planner::Planner(PlannerConfig config) : config_(config) {
     throw std::invalid_argument("grid_resolution must be a finite number >= 0 (0: default), got " +
                                 describe_number(config.grid_resolution));
   }
-  const int number = static_cast<int>(config.algorithm);
-  if (number < 1 || number > 3) {
-    throw std::invalid_argument("algorithm must be 1, 2 or 3, got " + std::to_string(number));
+  if (!(config.astar_weight >= 1.0 && config.astar_weight <= 10.0)) {
+    throw std::invalid_argument("astar_weight must be in [1, 10], got " + describe_number(config.astar_weight));
   }
+  const int number = static_cast<int>(config.algorithm);
+  if (number < 1 || number > 4) {
+    throw std::invalid_argument("algorithm must be 1, 2, 3 or 4 (extended), got " + std::to_string(number));
+  }
+  check_extended(config.extended);
   if (config.order != ObjectOrder::nearest && config.order != ObjectOrder::cost) {
     throw std::invalid_argument("order must be nearest or cost, got " + std::to_string(static_cast<int>(config.order)));
   }
@@ -319,6 +298,8 @@ Planner::Planner(PlannerConfig config) : config_(config) {
 Planner::~Planner() = default;
 Planner::Planner(Planner&&) noexcept = default;
 Planner& Planner::operator=(Planner&&) noexcept = default;
+
+void Planner::begin_run() { session_->begin_run(); }
 
 Decision Planner::next_push(const World& world, const scenario::Robot& robot) {
   session_->reset(world, robot);
@@ -344,33 +325,30 @@ Plan Planner::plan_all(const scenario::Scenario& scenario, const StopRequest& st
   plan.algorithm = config_.algorithm;
   session_->reset(World{scenario.territory, scenario.objects}, scenario.robot);
   session_->check_preconditions();
+  session_->begin_run();
   bool stopped = false;
   while (session_->alive_count() > 0) {
     Decision decision = session_->decide(stop, stopped);
     ++plan.stats.decisions;
     plan.stats.candidates += decision.candidates;
     plan.stats.astar_expansions += decision.astar_expansions;
+    plan.stats.search_nodes += decision.search_nodes;
     if (!decision.push) {
       if (!stopped) {
         plan.remaining = std::move(decision.failures);
+        plan.stats.bound = decision.bound;
       }
       break;
     }
     session_->apply(decision);
+    plan.stats.relocations += decision.push->kind == PushKind::relocate ? 1 : 0;
     plan.pushes.push_back(std::move(*decision.push));
   }
   if (stopped) {
     plan.outcome = Outcome::cancelled;
     // Planning stopped before these objects were examined.
-    std::vector<std::string> pushed;
-    for (const Push& push : plan.pushes) {
-      pushed.push_back(push.object);
-    }
-    for (const auto& object : scenario.objects) {
-      if (std::find(pushed.begin(), pushed.end(), object.id) == pushed.end() &&
-          !scenario.territory.disc_outside(object.disc())) {
-        plan.remaining.push_back({object.id, FailureReason::not_examined});
-      }
+    for (const std::string& id : session_->alive_ids()) {
+      plan.remaining.push_back({id, FailureReason::not_examined});
     }
   } else {
     plan.outcome = plan.remaining.empty() ? Outcome::cleared : Outcome::impossible;

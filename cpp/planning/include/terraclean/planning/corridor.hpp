@@ -1,7 +1,8 @@
 #pragma once
-/// Corridors and start places (PAPER.md, Definitions 3, 4 and 6).
+/// Corridors and start places (docs/model.md, Definitions 3, 4 and 6).
 
 #include <optional>
+#include <vector>
 
 #include "terraclean/geometry/convex_region.hpp"
 #include "terraclean/geometry/oriented_rect.hpp"
@@ -13,7 +14,7 @@ using geometry::Disc;
 using geometry::Vec2;
 
 /// Corridor T of an object: the rectangle from its centre towards a point of
-/// the territory's boundary (PAPER.md, Definition 3).
+/// the territory's boundary (docs/model.md, Definition 3).
 struct Corridor {
   Vec2 origin{0.0, 0.0};     ///< The object's centre c [m].
   double heading = 0.0;      ///< Push heading [rad], in (-pi, pi].
@@ -36,16 +37,21 @@ std::optional<Corridor> corridor_along(const geometry::ConvexRegion& territory, 
                                        double maneuver_radius);
 
 /// Heading [rad] of the minimal corridor T_min: towards the boundary point
-/// nearest to `center` (PAPER.md, Definition 4). Where several boundary
+/// nearest to `center` (docs/model.md, Definition 4). Where several boundary
 /// points are nearest (a circle's centre), the one that
 /// ConvexRegion::nearest_boundary_point picks.
 double minimal_corridor_heading(const geometry::ConvexRegion& territory, const Vec2& center);
 
 /// Start place S = c - u (r + R_MR): on the axis behind the object, where
-/// F_MR touches it (PAPER.md, Definition 6) [m].
+/// F_MR touches it (docs/model.md, Definition 6) [m].
 Vec2 start_place(const Disc& object, const Vec2& direction, double maneuver_radius);
 
 /// `angle` [rad] wrapped to (-pi, pi].
 double wrap_angle(double angle);
+
+/// Rotations [rad] of the rotating corridor search (Algorithm 3, step 6)
+/// around the minimal corridor, in the order tried: 0, +step, -step,
+/// +2 step, ... up to half a turn, which is tried once. `step` in (0, pi].
+std::vector<double> rotation_order(double step);
 
 }  // namespace terraclean::planning

@@ -1,8 +1,11 @@
 #pragma once
-/// The kinematic push model of a plan (ARCHITECTURE.md, "Plan"): where the
-/// object and the robot end up after a push along a corridor.
+/// The kinematic push model of a plan (docs/formats.md, "Plan"): where the
+/// objects and the robot end up after a push along a corridor, for each kind
+/// of push: out, group (out, carrying the objects ahead) and relocation.
 
 #include <optional>
+#include <span>
+#include <vector>
 
 #include "terraclean/geometry/convex_region.hpp"
 #include "terraclean/geometry/types.hpp"
@@ -48,5 +51,37 @@ inline constexpr double kPushMargin = 1e-6;
 /// leave the territory to push the object out (a very oblique corridor).
 std::optional<PushResult> kinematic_push(const geometry::ConvexRegion& territory, const Disc& object,
                                          const Vec2& direction, const Vec2& start, const PushingRobot& robot);
+
+/// kinematic_push() with the object carried `travel` [m] along `direction`
+/// rather than just out: `travel` must be at least its exit_distance().
+std::optional<PushResult> kinematic_push_by(const geometry::ConvexRegion& territory, const Disc& object,
+                                            const Vec2& direction, const Vec2& start, const PushingRobot& robot,
+                                            double travel);
+
+/// The group push's "bulldozer" model. The robot's flat front face pushes
+/// the object, and every carried object ahead of it in the front band, along
+/// the axis: when the face ends at axis coordinate F (from the object's
+/// centre), a carried object j, its centre s_j ahead along the axis, ends
+/// with its rear at the face: c_j + max(0, F - (s_j - r_j)) u. The face goes
+/// just far enough for every one of them to be fully outside.
+struct GroupTravel {
+  double travel = 0.0;         ///< The pushed object's travel along u, F + r [m].
+  std::vector<Vec2> carried;   ///< Each carried object's final centre [m], in the order given.
+};
+
+/// The travel of a group push of `object` carrying `carried` (each ahead of
+/// it, in the front band) along the unit `direction`.
+GroupTravel group_travel(const geometry::ConvexRegion& territory, const Disc& object, std::span<const Disc> carried,
+                         const Vec2& direction);
+
+/// A relocation: the robot pushes `object` `distance` [m] along the unit
+/// `direction` and stops, then backs off to the start place of the object's
+/// new position, so that F_MR there touches it: robot_final =
+/// object_final - u (r + R_MR). nullopt when the relocation is not valid:
+/// the object's final disc leaves the territory, the robot's circumscribed
+/// circle would leave it at the end of the push, or F_MR at robot_final would.
+std::optional<PushResult> relocation_push(const geometry::ConvexRegion& territory, const Disc& object,
+                                          const Vec2& direction, double distance, const PushingRobot& robot,
+                                          double maneuver_radius);
 
 }  // namespace terraclean::planning

@@ -1,6 +1,7 @@
 #pragma once
-/// The primitive behaviour model (PAPER.md, Algorithms 1-3) as a planner over
-/// the kinematic push model: choose the next object, its corridor, start
+/// The primitive behaviour model (docs/model.md, Algorithms 1-3), and the
+/// extension beyond it (docs/planning.md, "Beyond the paper"), as a planner
+/// over the kinematic push model: choose the next push, its corridor, start
 /// place and path, and, for a whole scenario, push after push until the
 /// territory is clear or nothing more can be pushed.
 
@@ -17,6 +18,7 @@
 
 #include "terraclean/geometry/convex_region.hpp"
 #include "terraclean/planning/plan.hpp"
+#include "terraclean/planning/push_time.hpp"
 #include "terraclean/scenario/scenario.hpp"
 
 namespace terraclean::planning {
@@ -27,14 +29,49 @@ enum class ObjectOrder {
   cost,     ///< The cheapest: least path length to its start place plus push (corridor) length.
 };
 
+/// Settings of Algorithm::extended, the planner beyond the paper.
+struct ExtendedConfig {
+  /// How pushes are timed: the planner takes the push that most shortens
+  /// the estimated time to clear.
+  PushTimeModel time;
+  /// The nearest objects whose pushes are compared at each decision, > 0;
+  /// the next ones are looked at only when none of these can be pushed.
+  std::size_t compared_objects = 8;
+  /// Carry objects ahead of the pushed one out with it where the geometry
+  /// allows (group pushes).
+  bool group_pushes = true;
+  /// What a carried object is worth: the time its own push would take [s].
+  double carried_credit = 4.0;
+  /// Grid searches (A*) per decision for the pushes compared, >= 1; beyond
+  /// them only pushes whose start place is in straight sight compete.
+  std::size_t path_searches = 2;
+  /// The relocation search, when no out or group push exists:
+  std::size_t max_depth = 3;              ///< Relocations in a row it looks ahead, >= 1.
+  std::size_t max_nodes = 400;            ///< States it examines per decision, >= 1.
+  std::size_t relocation_headings = 24;   ///< Headings tried per object, evenly spaced from T_min, >= 1.
+  /// Distances tried per heading, as multiples of R_MR, increasing, > 0.
+  std::vector<double> relocation_distances{1.0, 2.0, 3.0, 4.5};
+  std::size_t tests_per_state = 48;       ///< Relocations of one state tested for what they unlock, >= 1.
+  std::size_t beam = 6;                   ///< States kept for the next relocation when none unlocks a push, >= 1.
+  /// Plan-wide bounds: relocations of one object, and in all (0: three per object on the territory).
+  std::size_t max_relocations_per_object = 3;
+  std::size_t max_relocations = 0;
+};
+
 /// Planner settings. The defaults are those of `terraclean plan`.
 struct PlannerConfig {
-  /// Which of the paper's algorithms to run.
+  /// Which algorithm to run: one of the paper's, or the extension.
   Algorithm algorithm = Algorithm::primitive;
   /// Step of the rotating corridor search [rad], in (0, pi]. Default 5 deg.
   double angle_step = 5.0 * std::numbers::pi / 180.0;
   /// A* cell size [m]; 0 picks default_grid_resolution().
   double grid_resolution = 0.0;
+  /// Weight of the A* heuristic, in [1, 10]. 1 finds the shortest grid
+  /// path. Above 1 paths may be up to that factor longer, but far fewer
+  /// cells are searched where objects force detours: with 1.25, the robot's
+  /// travel in measured plans grew by 0.1 to 0.5 %, and a 1000-object plan
+  /// on a 22 m square searched 26 times fewer cells.
+  double astar_weight = 1.25;
   /// The order objects are chosen in. With `cost`, every object is
   /// searched at each decision, not only up to the first that can be pushed.
   ObjectOrder order = ObjectOrder::nearest;
@@ -42,6 +79,8 @@ struct PlannerConfig {
   /// PreconditionError; false runs their search without it (a policy
   /// variant: T_min only, whatever the layout).
   bool check_preconditions = true;
+  /// Algorithm::extended's settings.
+  ExtendedConfig extended;
 };
 
 /// The default A* cell size [m]: 1 cm, or the territory's scale (the larger
@@ -58,14 +97,17 @@ struct World {
   std::span<const scenario::Object> objects;
 };
 
-/// One decision of Algorithm 3 (or 1, 2): the push to make now, or why no
-/// object can be pushed.
+/// One decision of Algorithm 3 (or 1, 2, or the extended planner): the push
+/// to make now, or why no object can be pushed.
 struct Decision {
   std::optional<Push> push;            ///< The push, if some object meets Conditions 1-3.
   std::size_t object_index = 0;        ///< Index in World::objects of the pushed object.
   std::vector<Remaining> failures;     ///< Objects examined and rejected, nearest first, with reasons.
   std::size_t candidates = 0;          ///< Corridor directions examined.
   std::size_t astar_expansions = 0;    ///< A* cells expanded.
+  std::size_t search_nodes = 0;        ///< States the relocation search examined (extended).
+  std::optional<std::string> bound;    ///< Extended, no push: the search bound that ran out, if any.
+  double estimated_time = 0.0;         ///< Extended: the push's estimated time [s].
 };
 
 /// One candidate push: object `object_index` of World::objects along its
@@ -113,6 +155,11 @@ class Planner {
   Planner& operator=(Planner&&) noexcept;
 
   const PlannerConfig& config() const { return config_; }
+
+  /// Starts a new run of next_push() decisions: forgets what the extended
+  /// planner remembers between them (how often each object was relocated).
+  /// plan_all() starts one itself.
+  void begin_run();
 
   /// The next push for a robot at `robot.pose` in `world` (step 1 to 12 of
   /// Algorithm 3, once). Throws PreconditionError for Algorithms 1 and 2.
