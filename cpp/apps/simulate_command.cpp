@@ -12,6 +12,7 @@
 
 #include "commands.hpp"
 #include "exit_codes.hpp"
+#include "terraclean/behavior/policy.hpp"
 #include "terraclean/behavior/run_json.hpp"
 #include "terraclean/behavior/sim_link.hpp"
 #include "terraclean/render/run_picture.hpp"
@@ -122,11 +123,14 @@ class CameraRecorder {
 };
 
 int run_simulate(const SimulateArguments& args) {
-  if (args.policy != "primitive") {
-    throw std::invalid_argument("--policy must be primitive (the paper's model), got " + args.policy);
-  }
-  const scenario::Scenario loaded = scenario::load_scenario(args.scenario);
   behavior::SimulateOptions options;
+  try {
+    options.executive = behavior::policy_config(args.policy);
+  } catch (const std::invalid_argument& error) {
+    throw std::invalid_argument(std::string("--policy: ") + error.what());
+  }
+  options.policy = args.policy;
+  const scenario::Scenario loaded = scenario::load_scenario(args.scenario);
   options.seed = args.seed;
   if (args.perception == "vision") {
     options.perception = behavior::PerceptionKind::vision;
@@ -209,7 +213,11 @@ void add_simulate_command(CLI::App& app, int& status) {
       "simulate", "Run the closed-loop executive in the physics simulator; exit 1 unless the territory is cleared");
   auto args = std::make_shared<SimulateArguments>();
   command->add_option("FILE", args->scenario, "Scenario file or built-in example name")->required();
-  command->add_option("--policy", args->policy, "Behaviour: primitive (the paper's model)")->capture_default_str();
+  command
+      ->add_option("--policy", args->policy,
+                   "Behaviour: primitive (the paper's model), extended (beyond it: group and relocation pushes "
+                   "chosen by time), cost, minimal (Algorithm 2's search), naive (no checks)")
+      ->capture_default_str();
   command->add_option("--seed", args->seed, "Seed of the simulator's noise")->capture_default_str();
   command->add_flag("--json", args->json, "Print the run as JSON (terraclean-run) instead of a summary");
   command->add_option("-o,--output", args->output, "Write the run JSON to this file");

@@ -2,6 +2,7 @@ add_library(terraclean_behavior
   src/run.cpp
   src/push_skill.cpp
   src/executive.cpp
+  src/policy.cpp
   src/sim_link.cpp
   src/sim_camera.cpp
   src/vision_perception.cpp

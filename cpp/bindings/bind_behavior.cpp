@@ -10,6 +10,7 @@
 #include "bindings.hpp"
 #include "conversions.hpp"
 #include "json_convert.hpp"
+#include "terraclean/behavior/policy.hpp"
 #include "terraclean/behavior/run_json.hpp"
 #include "terraclean/behavior/sim_link.hpp"
 #include "terraclean/render/run_picture.hpp"
@@ -104,13 +105,16 @@ void bind_behavior(py::module_& m) {
       "simulate",
       [](const scenario::Scenario& s, const std::string& policy, std::uint64_t seed, double odometry_noise,
          const std::string& perception, double camera_tilt, double camera_noise) {
-        if (policy != "primitive") {
-          throw py::value_error("policy must be 'primitive' (the paper's model), got '" + policy + "'");
+        behavior::SimulateOptions options;
+        try {
+          options.executive = behavior::policy_config(policy);
+        } catch (const std::invalid_argument& error) {
+          throw py::value_error(std::string("policy: ") + error.what());
         }
+        options.policy = policy;
         if (!(odometry_noise >= 0.0 && odometry_noise < 1.0)) {
           throw py::value_error("odometry_noise must be in [0, 1), got " + std::to_string(odometry_noise));
         }
-        behavior::SimulateOptions options;
         options.seed = seed;
         options.odometry_noise = odometry_noise;
         if (perception == "vision") {
@@ -135,8 +139,9 @@ void bind_behavior(py::module_& m) {
       },
       "scenario"_a, py::kw_only(), "policy"_a = "primitive", "seed"_a = 0, "odometry_noise"_a = 0.0,
       "perception"_a = "truth", "camera_tilt"_a = 0.0, "camera_noise"_a = 1.0,
-      "Run the closed-loop executive (the paper's Algorithm 3 with C++ motion control) in the Box2D simulator "
-      "until the territory is clear, nothing can be pushed, or the scenario's time limit passes. With "
+      "Run the closed-loop executive (the paper's Algorithm 3, or another policy: extended, cost, minimal, naive, "
+      "with C++ motion control) in the Box2D simulator until the territory is clear, nothing can be pushed, or "
+      "the scenario's time limit passes. With "
       "perception='vision' the executive sees only what the detector finds in the synthetic overhead camera's "
       "frames (camera_tilt [rad] from vertical, camera_noise 0 clean to 1 moderate).");
 }

@@ -225,7 +225,7 @@ void bind_env(py::module_& m) {
              }
              behavior::ExecutiveConfig config;
              config.planner = variant(algorithm, order);
-             config.strategy = strategy == "naive" ? behavior::Strategy::naive : behavior::Strategy::primitive;
+             config.strategy = strategy == "naive" ? behavior::Strategy::naive : behavior::Strategy::planned;
              return env::PrimitiveController(config);
            }),
            "algorithm"_a = 3, "order"_a = "nearest", "strategy"_a = "primitive",

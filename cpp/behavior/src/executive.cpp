@@ -31,8 +31,31 @@ bool valid_start(const scenario::Scenario& scenario, const WorldView& view) {
   });
 }
 
+planning::PushTimeModel push_time_model(const control::ControllerConfig& control, const scenario::Robot& robot) {
+  planning::PushTimeModel model;
+  model.drive_speed = std::min(control.cruise_speed, robot.max_speed);
+  model.push_speed = std::min(control.push_speed, robot.max_speed);
+  model.back_off_time = control.back_off_distance / control.back_off_speed + 0.1;
+  return model;
+}
+
+namespace {
+
+/// `config` with its planner timed at its own controller's speeds.
+ExecutiveConfig timed(ExecutiveConfig config, const scenario::Robot& robot) {
+  if (config.planner.algorithm == planning::Algorithm::extended) {
+    config.planner.extended.time = push_time_model(config.control, robot);
+  }
+  return config;
+}
+
+}  // namespace
+
 Executive::Executive(const scenario::Scenario& scenario, const ExecutiveConfig& config)
-    : scenario_(scenario), config_(config), planner_(config.planner), skill_(scenario.robot, config.skill()) {}
+    : scenario_(scenario),
+      config_(timed(config, scenario.robot)),
+      planner_(config_.planner),
+      skill_(scenario.robot, config_.skill()) {}
 
 void Executive::begin(const WorldView& view) {
   result_ = {};
@@ -41,6 +64,7 @@ void Executive::begin(const WorldView& view) {
   failures_.clear();
   recoveries_ = 0;
   last_pose_ = view.robot;
+  planner_.begin_run();
 }
 
 void Executive::finish(RunOutcome outcome, std::string reason, const WorldView& view) {

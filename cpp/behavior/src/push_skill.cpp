@@ -97,7 +97,7 @@ std::optional<control::WheelSpeeds> PushSkill::update(const WorldView& view) {
       config.back_off_distance =
           std::max(config.back_off_distance, pushed_to - (push_.robot_final - origin).dot(u) + 0.01);
       pusher_.emplace(config, robot_);
-      pusher_->start({origin, u, target->radius, pushed_to});
+      pusher_->start({origin, u, target->radius, pushed_to, push_.kind == planning::PushKind::relocate});
       phase_ = Phase::push;
       phase_began_ = view.time;
     }
@@ -107,7 +107,13 @@ std::optional<control::WheelSpeeds> PushSkill::update(const WorldView& view) {
   const control::WheelSpeeds wheels = pusher_->update(view.robot, target->position);
   // A push that takes this long is stuck (the robot blocked): a failure.
   if (pusher_->finished() || view.time - phase_began_ > config_.time_limit) {
-    status_ = on_territory(view, push_.object) ? SkillStatus::push_failed : SkillStatus::succeeded;
+    const bool on = on_territory(view, push_.object);
+    if (push_.kind == planning::PushKind::relocate) {
+      const bool placed = on && (target->position - push_.object_final).norm() <= config_.relocate_tolerance;
+      status_ = placed ? SkillStatus::succeeded : SkillStatus::push_failed;
+    } else {
+      status_ = on ? SkillStatus::push_failed : SkillStatus::succeeded;
+    }
     return std::nullopt;
   }
   return wheels;

@@ -50,6 +50,7 @@ RunResult simulate(const scenario::Scenario& scenario, const SimulateOptions& op
   for (const auto& state : simulator.objects()) {
     result.objects.push_back({state.id, state.position, state.removed, state.removed_at});
   }
+  result.policy = options.policy;
   result.time_outside = simulator.time_outside();
   result.collisions = simulator.collisions();
   result.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();

@@ -85,7 +85,12 @@ WheelSpeeds PushController::update(const scenario::Pose& pose, const Vec2& objec
                                            -kMaxCorrection, kMaxCorrection);
       const double axis_heading = std::atan2(u.y(), u.x());
       const double error = wrap_angle(axis_heading + correction - pose.heading);
-      return wheel_speeds(config_.push_speed, config_.push_heading_gain * error, robot_);
+      double speed = config_.push_speed;
+      if (task_.stop_at_end) {
+        const double left = std::max(0.0, task_.push_until - progress);
+        speed = std::clamp(std::sqrt(2.0 * config_.stop_deceleration * left), config_.approach_speed, speed);
+      }
+      return wheel_speeds(speed, config_.push_heading_gain * error, robot_);
     }
   }
 

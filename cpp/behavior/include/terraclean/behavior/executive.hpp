@@ -1,8 +1,9 @@
 #pragma once
-/// The paper's Algorithm 3 as a live loop: sense the world, ask the planner
-/// for the next push, follow the path to the start place, turn to the push
-/// heading, push, check, repeat; re-plan whenever objects moved or a push
-/// failed. It sees the world only through Perception and moves the robot only
+/// The paper's Algorithm 3 (or the extended planner) as a live loop: sense
+/// the world, ask the planner for the next push, follow the path to the
+/// start place, turn to the push heading, push (out, or to a relocation's
+/// target), check, repeat; re-plan after every push, and whenever objects
+/// moved or a push failed. It sees the world only through Perception and moves the robot only
 /// through RobotDriver, so the same loop runs in simulation and on hardware.
 /// While the view says the robot is lost, it stands still, and plans afresh
 /// once the robot is found.
@@ -25,22 +26,28 @@ namespace terraclean::behavior {
 
 /// How the executive chooses each push.
 enum class Strategy {
-  primitive,  ///< The paper's model: the planner (Conditions 1-3, A*).
-  naive,      ///< The NaiveNearest baseline: planning::naive_push, no checks.
+  planned,  ///< The planner's next push (`ExecutiveConfig::planner`: the paper's Algorithm 3, or 1, 2, or extended).
+  naive,    ///< The NaiveNearest baseline: planning::naive_push, no checks.
 };
 
 struct ExecutiveConfig {
-  Strategy strategy = Strategy::primitive;
+  Strategy strategy = Strategy::planned;
+  /// The planner. With Algorithm::extended, its time model is set from
+  /// `control` and the robot: pushes are timed at this executive's speeds.
   planning::PlannerConfig planner;
   control::ControllerConfig control;
   std::size_t max_failures_per_object = 3;  ///< Failed pushes of one object before the run fails.
   double moved_tolerance = 0.015;           ///< An object that moved this far since planning is re-planned [m].
   double path_time_limit = 30.0;            ///< Longest time to reach one start place, or to push, before re-planning [s].
   double max_time_outside = 5.0;            ///< The run fails after this long fully outside at a stretch [s].
+  double relocate_tolerance = 0.03;         ///< A relocated object this close to its target is placed [m].
 
   /// The push skill's settings from these.
-  PushSkillConfig skill() const { return {control, moved_tolerance, path_time_limit}; }
+  PushSkillConfig skill() const { return {control, moved_tolerance, path_time_limit, relocate_tolerance}; }
 };
+
+/// The extended planner's time model for a robot driven by `control`.
+planning::PushTimeModel push_time_model(const control::ControllerConfig& control, const scenario::Robot& robot);
 
 /// True if the robot's circumscribed circle, where `view` has it, is a place
 /// the planner can start a path from: inside `scenario`'s territory and clear

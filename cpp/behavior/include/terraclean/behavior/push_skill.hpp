@@ -1,8 +1,9 @@
 #pragma once
-/// One push of the primitive model carried out: follow the planned path to
-/// the start place, turn to the push heading, push the object out along its
-/// corridor, back off. The executive runs one skill per planned push; the
-/// environment's macro actions run exactly one.
+/// One planned push carried out: follow the planned path to the start place,
+/// turn to the push heading, push the object along its corridor (out, or, for
+/// a relocation, to its target, braking to stop there), back off. The
+/// executive runs one skill per planned push; the environment's macro
+/// actions run exactly one.
 
 #include <map>
 #include <optional>
@@ -25,10 +26,10 @@ using geometry::Vec2;
 /// How a skill stands.
 enum class SkillStatus {
   running,
-  succeeded,       ///< The object is off the territory.
+  succeeded,       ///< The object is off the territory; a relocated one on it, within relocate_tolerance of its target.
   objects_moved,   ///< Before the push began, an object moved more than moved_tolerance.
   approach_timeout,///< The start place and heading were not reached within time_limit.
-  push_failed,     ///< The push ended (or took longer than time_limit) with the object still on the territory.
+  push_failed,     ///< The push ended (or took longer than time_limit) with the object still on the territory (a relocated one: off its target, or off the territory).
 };
 
 std::string_view to_string(SkillStatus status);
@@ -37,6 +38,7 @@ struct PushSkillConfig {
   control::ControllerConfig control;
   double moved_tolerance = 0.015;  ///< An object that moved this far since the skill began ends it [m].
   double time_limit = 30.0;        ///< Longest approach (path and turn), and longest push [s].
+  double relocate_tolerance = 0.03; ///< A relocated object this close to its target is where it should be [m].
 };
 
 class PushSkill {

@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <string>
 
 #include "terraclean/behavior/executive.hpp"
 #include "terraclean/behavior/sim_camera.hpp"
@@ -53,6 +54,7 @@ enum class PerceptionKind {
 struct SimulateOptions {
   std::uint64_t seed = 0;          ///< Seeds the simulator's noise, and the camera's.
   double odometry_noise = 0.0;     ///< See sim::SimOptions.
+  std::string policy = "primitive";  ///< The run's policy name (RunResult::policy); policy_config() gives `executive`.
   ExecutiveConfig executive;
   PerceptionKind perception = PerceptionKind::truth;
   SimCameraOptions camera;         ///< The camera, for PerceptionKind::vision (its noise seed is `seed`).

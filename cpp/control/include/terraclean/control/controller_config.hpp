@@ -23,6 +23,7 @@ struct ControllerConfig {
   double contact_limit = 0.03;        ///< The object is lost when it is this far ahead of the bumper [m].
   double back_off_distance = 0.06;    ///< How far to reverse after a push or a lost object [m].
   double back_off_speed = 0.12;       ///< [m/s].
+  double stop_deceleration = 0.6;     ///< A relocation's braking towards its end [m/s^2]; below the floor's grip on an object, so that the robot's bumper stays on it.
 };
 
 }  // namespace terraclean::control

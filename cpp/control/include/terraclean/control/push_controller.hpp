@@ -26,6 +26,10 @@ struct PushTask {
   Vec2 direction{1.0, 0.0};    ///< Unit push direction.
   double object_radius = 0.0;  ///< [m].
   double push_until = 0.0;     ///< Stop pushing once the robot's centre is this far along the axis from axis_origin [m].
+  /// Come to rest at push_until rather than drive through it: a relocation,
+  /// which leaves its object there. The speed then falls so that the robot
+  /// could stop within the distance left at `stop_deceleration`.
+  bool stop_at_end = false;
 };
 
 /// Steering while pushing aims the object at the axis: with e the object's
@@ -51,6 +55,11 @@ struct PushTask {
 ///
 /// Backing off reverses straight, along the heading held when it began, until
 /// the robot has gone back_off_distance back along that heading.
+///
+/// A task that stops at its end (a relocation) slows down over its last
+/// part, to min(push_speed, sqrt(2 stop_deceleration d)) with d the distance
+/// left, but never below approach_speed. The floor stops a pushed object faster
+/// than that, so the bumper stays on it.
 class PushController {
  public:
   PushController(const ControllerConfig& config, const scenario::Robot& robot);

@@ -12,11 +12,15 @@
 ///   the start place lies inside and meets no other object; the push is
 ///   valid under the kinematic model (the robot's centre stays inside, and
 ///   each carried object's sweep to its final place meets no other object).
+///   Beyond the paper, the robot's circumscribed circle swept from the start
+///   place to c_i, which neither F_MR nor the corridor covers, meets no other
+///   object, so that the robot never ends a push where no path can start.
 /// - A relocation of i by a distance d along u: its corridor from c_i to
 ///   c_i + d u meets no other object; the object's final disc lies inside
 ///   and meets no other object; F_MR at the start place lies inside and
-///   meets no other object; after the push, F_MR at robot_final lies inside
-///   and meets no other object.
+///   meets no other object, and so does the robot's sweep to c_i, as above;
+///   after the push, F_MR at robot_final lies inside and meets no other
+///   object.
 
 #include <cstddef>
 #include <optional>
