@@ -27,6 +27,8 @@ add_library(terraclean_scenario
   src/examples.cpp
   src/rng.cpp
   src/generator.cpp
+  src/placement.cpp
+  src/uniform_layout.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/example_texts.cpp)
 add_library(terraclean::scenario ALIAS terraclean_scenario)
 target_include_directories(terraclean_scenario
