@@ -29,6 +29,8 @@ add_library(terraclean_scenario
   src/generator.cpp
   src/placement.cpp
   src/uniform_layout.cpp
+  src/ring_layout.cpp
+  src/cluster_layout.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/example_texts.cpp)
 add_library(terraclean::scenario ALIAS terraclean_scenario)
 target_include_directories(terraclean_scenario

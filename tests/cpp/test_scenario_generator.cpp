@@ -4,8 +4,12 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
+#include <numbers>
 #include <string>
+#include <vector>
 
 #include "terraclean/scenario/generator.hpp"
 #include "terraclean/scenario/json.hpp"
@@ -181,6 +185,373 @@ TEST(Generator, ZeroObjects) {
   const Scenario s = generate(options);
   EXPECT_TRUE(s.objects.empty());
   EXPECT_TRUE(validate(s).empty());
+}
+
+// -- Layouts: the paper's failure cases ---------------------------------------
+
+/// How far apart two objects' circles are, edge to edge [m].
+double edge_gap(const Object& a, const Object& b) { return (a.position - b.position).norm() - a.radius - b.radius; }
+
+/// Mean of the centres of objects [first, last).
+geometry::Vec2 centroid(const Scenario& s, std::size_t first, std::size_t last) {
+  geometry::Vec2 sum(0.0, 0.0);
+  for (std::size_t i = first; i < last; ++i) {
+    sum += s.objects[i].position;
+  }
+  return sum / static_cast<double>(last - first);
+}
+
+/// Rounding moves a centre by up to 0.1 mm / sqrt(2): a distance by up to this.
+constexpr double kRounding = 1.5e-4;
+
+GeneratorOptions ring_options(std::uint64_t seed) {
+  GeneratorOptions options;
+  options.seed = seed;
+  options.layout = Layout::ring;
+  options.objects = 12;
+  options.ring_gap = 0.055;
+  options.territory_size = 0.6;
+  options.robot_gap = 0.02;
+  return options;
+}
+
+TEST(GeneratorRing, NeighboursAreRingGapApartAndTheRobotIsOutside) {
+  for (std::uint64_t seed = 0; seed < 30; ++seed) {
+    const GeneratorOptions options = ring_options(seed);
+    const Scenario s = generate(options);
+    ASSERT_TRUE(validate(s).empty()) << "seed " << seed;
+    ASSERT_EQ(s.objects.size(), 12u);
+    const double r = 0.035;
+    const double ring_radius = (2.0 * r + 0.055) / (2.0 * std::sin(std::numbers::pi / 12));
+    const geometry::Vec2 centre = centroid(s, 0, 12);
+    for (std::size_t k = 0; k < 12; ++k) {
+      const Object& can = s.objects[k];
+      const Object& next = s.objects[(k + 1) % 12];
+      EXPECT_NEAR(edge_gap(can, next), 0.055, 2.0 * options.jitter + kRounding) << "seed " << seed << " can " << k;
+      EXPECT_GE(edge_gap(can, next), 0.0);
+      EXPECT_NEAR((can.position - centre).norm(), ring_radius, 2.0 * options.jitter + kRounding);
+      // The robot's manoeuvre disc (with robot_gap) clear of every can, outside the ring.
+      EXPECT_GE((can.position - s.robot.pose.position).norm(), s.robot.maneuver_radius + 0.02 + r);
+    }
+    EXPECT_GT((s.robot.pose.position - centre).norm(), ring_radius + r + s.robot.maneuver_radius + 0.02 - 0.004);
+    EXPECT_TRUE(s.territory.contains_disc({s.robot.pose.position, s.robot.maneuver_radius + 0.02}));
+  }
+}
+
+TEST(GeneratorRing, JitterMovesTheCansButNeverOntoEachOther) {
+  GeneratorOptions options = ring_options(4);
+  options.ring_gap = 0.0005;  // smaller than the jitter: every shift must be checked
+  options.jitter = 0.003;
+  const Scenario s = generate(options);
+  ASSERT_TRUE(validate(s).empty());
+  double smallest = 1.0;
+  double largest = 0.0;
+  for (std::size_t k = 0; k < 12; ++k) {
+    const double gap = edge_gap(s.objects[k], s.objects[(k + 1) % 12]);
+    smallest = std::min(smallest, gap);
+    largest = std::max(largest, gap);
+  }
+  EXPECT_GE(smallest, 0.0);
+  EXPECT_GT(largest - smallest, 1e-3);  // the shifts are there
+  options.jitter = 0.0;
+  options.ring_gap = 0.055;
+  const Scenario exact = generate(options);
+  for (std::size_t k = 0; k < 12; ++k) {
+    EXPECT_NEAR(edge_gap(exact.objects[k], exact.objects[(k + 1) % 12]), 0.055, kRounding);
+  }
+}
+
+TEST(GeneratorRing, RingRadiusFixesTheRadiusAndTheGapFollows) {
+  GeneratorOptions options = ring_options(7);
+  options.ring_gap.reset();
+  options.ring_radius = 0.3;
+  options.objects = 9;
+  options.jitter = 0.0;
+  const Scenario s = generate(options);
+  const double gap = 2.0 * 0.3 * std::sin(std::numbers::pi / 9) - 0.07;
+  const geometry::Vec2 centre = centroid(s, 0, 9);
+  for (std::size_t k = 0; k < 9; ++k) {
+    EXPECT_NEAR((s.objects[k].position - centre).norm(), 0.3, kRounding);
+    EXPECT_NEAR(edge_gap(s.objects[k], s.objects[(k + 1) % 9]), gap, kRounding);
+  }
+}
+
+TEST(GeneratorRing, RobotAndCansInside) {
+  for (std::uint64_t seed = 0; seed < 30; ++seed) {
+    GeneratorOptions options = ring_options(seed);
+    options.objects = 10;
+    options.ring_gap = 0.11;
+    options.inside = 2;
+    options.min_gap = 0.03;
+    options.robot_side = RobotSide::inside;
+    const Scenario s = generate(options);
+    ASSERT_TRUE(validate(s).empty()) << "seed " << seed;
+    ASSERT_EQ(s.objects.size(), 12u);
+    const double r = 0.035;
+    const double ring_radius = (2.0 * r + 0.11) / (2.0 * std::sin(std::numbers::pi / 10));
+    const double slack = 2.0 * options.jitter + kRounding;  // the centroid moves with the shifts too
+    const geometry::Vec2 centre = centroid(s, 0, 10);
+    const double reach = s.robot.maneuver_radius + 0.02;
+    EXPECT_LE((s.robot.pose.position - centre).norm() + reach, ring_radius - r + slack) << "seed " << seed;
+    for (std::size_t i = 0; i < s.objects.size(); ++i) {
+      const Object& o = s.objects[i];
+      EXPECT_GE((o.position - s.robot.pose.position).norm(), reach + o.radius) << "seed " << seed;
+      if (i >= 10) {  // the inside cans: wholly inside the ring, min_gap from every can
+        EXPECT_LE((o.position - centre).norm() + o.radius, ring_radius - r + slack) << "seed " << seed;
+        for (std::size_t j = 0; j < s.objects.size(); ++j) {
+          if (j != i) {
+            EXPECT_GE(edge_gap(o, s.objects[j]), 0.03 - 1e-12) << "seed " << seed;
+          }
+        }
+      }
+    }
+  }
+}
+
+TEST(GeneratorRing, InsideCansWithTheRobotOutside) {
+  GeneratorOptions options = ring_options(11);
+  options.inside = 3;
+  const Scenario s = generate(options);
+  ASSERT_EQ(s.objects.size(), 15u);
+  const geometry::Vec2 centre = centroid(s, 0, 12);
+  const double ring_radius = (0.07 + 0.055) / (2.0 * std::sin(std::numbers::pi / 12));
+  for (std::size_t i = 12; i < 15; ++i) {
+    EXPECT_LE((s.objects[i].position - centre).norm() + 0.035, ring_radius - 0.035 + 0.005);
+  }
+  EXPECT_GT((s.robot.pose.position - centre).norm(), ring_radius);
+}
+
+GeneratorOptions cluster_options(std::uint64_t seed) {
+  GeneratorOptions options;
+  options.seed = seed;
+  options.layout = Layout::cluster;
+  options.clusters = 2;
+  options.cluster_size = 7;
+  options.gap_fraction = 0.25;
+  options.territory_size = 0.75;
+  options.robot_gap = 0.02;
+  return options;
+}
+
+/// True if the cans [first, last) are joined through neighbours `pitch` apart.
+bool joined_at_pitch(const Scenario& s, std::size_t first, std::size_t last, double pitch) {
+  std::vector<std::size_t> reached{first};
+  std::vector<bool> seen(last, false);
+  seen[first] = true;
+  for (std::size_t k = 0; k < reached.size(); ++k) {
+    for (std::size_t j = first; j < last; ++j) {
+      if (!seen[j] && std::abs((s.objects[j].position - s.objects[reached[k]].position).norm() - pitch) <= kRounding) {
+        seen[j] = true;
+        reached.push_back(j);
+      }
+    }
+  }
+  return reached.size() == last - first;
+}
+
+TEST(GeneratorCluster, CansSitOnATriangularLatticeAtThePitch) {
+  for (std::uint64_t seed = 0; seed < 30; ++seed) {
+    const GeneratorOptions options = cluster_options(seed);
+    const Scenario s = generate(options);
+    ASSERT_TRUE(validate(s).empty()) << "seed " << seed;
+    ASSERT_EQ(s.objects.size(), 14u);
+    const double pitch = 0.07 + 0.25 * 2.0 * 0.11;
+    for (std::size_t first : {std::size_t{0}, std::size_t{7}}) {
+      EXPECT_TRUE(joined_at_pitch(s, first, first + 7, pitch)) << "seed " << seed;
+      for (std::size_t i = first; i < first + 7; ++i) {
+        for (std::size_t j = first; j < i; ++j) {
+          const double d = (s.objects[i].position - s.objects[j].position).norm();
+          // Lattice distances: the pitch, sqrt(3) pitch, 2 pitch, ...
+          EXPECT_GE(d, pitch - kRounding) << "seed " << seed;
+          EXPECT_TRUE(std::abs(d - pitch) <= kRounding || d >= std::sqrt(3.0) * pitch - kRounding) << d;
+        }
+      }
+    }
+    // Different clusters 2 R_MR apart, the robot's disc clear of every can.
+    for (std::size_t i = 0; i < 7; ++i) {
+      for (std::size_t j = 7; j < 14; ++j) {
+        EXPECT_GE(edge_gap(s.objects[i], s.objects[j]), 2.0 * 0.11 - 1e-12) << "seed " << seed;
+      }
+    }
+    const double reach = s.robot.maneuver_radius + 0.02;
+    for (const Object& o : s.objects) {
+      EXPECT_GE((o.position - s.robot.pose.position).norm(), reach + o.radius);
+    }
+    EXPECT_TRUE(s.territory.contains_disc({s.robot.pose.position, reach}));
+  }
+}
+
+TEST(GeneratorCluster, ClustersAreIrregular) {
+  // Different seeds grow different shapes: compare the sorted distances from each cluster's first can.
+  std::vector<std::vector<double>> shapes;
+  for (std::uint64_t seed = 0; seed < 8; ++seed) {
+    GeneratorOptions options = cluster_options(seed);
+    options.clusters = 1;
+    const Scenario s = generate(options);
+    std::vector<double> distances;
+    const geometry::Vec2 centre = centroid(s, 0, 7);
+    for (const Object& o : s.objects) {
+      distances.push_back(std::round((o.position - centre).norm() * 1e3));
+    }
+    std::sort(distances.begin(), distances.end());
+    shapes.push_back(distances);
+  }
+  std::sort(shapes.begin(), shapes.end());
+  EXPECT_GE(std::unique(shapes.begin(), shapes.end()) - shapes.begin(), 3);
+}
+
+TEST(GeneratorCluster, AgainstTheLineACanIsOneToThreeMillimetresFromIt) {
+  for (std::uint64_t seed = 0; seed < 40; ++seed) {
+    GeneratorOptions options = cluster_options(seed);
+    options.against_line = true;
+    options.clusters = 1 + static_cast<int>(seed % 2);
+    options.territory = seed % 4 < 2 ? TerritoryShape::circle : TerritoryShape::square;
+    options.territory_size = seed % 4 < 2 ? 0.5 : 1.0;
+    const Scenario s = generate(options);
+    ASSERT_TRUE(validate(s).empty()) << "seed " << seed;
+    for (std::size_t q = 0; q < static_cast<std::size_t>(options.clusters); ++q) {
+      double nearest = 1.0;
+      for (std::size_t i = 7 * q; i < 7 * (q + 1); ++i) {
+        const Object& o = s.objects[i];
+        const double line_gap = -(s.territory.signed_distance(o.position) + o.radius);
+        EXPECT_GE(line_gap, 0.0) << "seed " << seed;  // never on the line
+        nearest = std::min(nearest, line_gap);
+      }
+      EXPECT_GE(nearest, 0.001) << "seed " << seed << " cluster " << q;
+      EXPECT_LE(nearest, 0.003) << "seed " << seed << " cluster " << q;
+    }
+  }
+}
+
+TEST(GeneratorLayouts, SameOptionsSameBytesOtherSeedsOtherBytes) {
+  GeneratorOptions ring = ring_options(5);
+  ring.inside = 2;
+  GeneratorOptions cluster = cluster_options(5);
+  cluster.against_line = true;
+  for (GeneratorOptions options : {ring, cluster}) {
+    const std::string a = dump_scenario(generate(options));
+    EXPECT_EQ(dump_scenario(generate(options)), a);
+    options.seed = 6;
+    EXPECT_NE(dump_scenario(generate(options)), a);
+  }
+}
+
+TEST(GeneratorLayouts, CoordinatesAreRoundedToATenthOfAMillimetre) {
+  for (const GeneratorOptions& options : {ring_options(2), cluster_options(2)}) {
+    const Scenario s = generate(options);
+    for (const Object& o : s.objects) {
+      EXPECT_EQ(o.position.x(), std::round(o.position.x() * 1e4) / 1e4);
+      EXPECT_EQ(o.position.y(), std::round(o.position.y() * 1e4) / 1e4);
+    }
+    EXPECT_EQ(s.robot.pose.position.x(), std::round(s.robot.pose.position.x() * 1e4) / 1e4);
+  }
+}
+
+TEST(GeneratorLayouts, DefaultNamesSayTheLayout) {
+  GeneratorOptions ring;
+  ring.layout = Layout::ring;
+  ring.objects = 10;
+  ring.ring_gap = 0.05;
+  ring.seed = 3;
+  EXPECT_EQ(generate(ring).name, "generated-ring-circle:0.5-n10-gap0.05-seed3");
+  GeneratorOptions cluster;
+  cluster.layout = Layout::cluster;
+  cluster.clusters = 2;
+  cluster.against_line = true;
+  EXPECT_EQ(generate(cluster).name, "generated-cluster-circle:0.5-n2x5-fraction0.5-line-seed0");
+  EXPECT_EQ(parse_layout("ring"), Layout::ring);
+  EXPECT_EQ(layout_name(Layout::cluster), "cluster");
+  EXPECT_EQ(parse_robot_side("inside"), RobotSide::inside);
+}
+
+/// The GeneratorError's message, or "" if `options` generate.
+std::string error_of(const GeneratorOptions& options) {
+  try {
+    generate(options);
+  } catch (const GeneratorError& error) {
+    return error.what();
+  }
+  return "";
+}
+
+TEST(GeneratorLayouts, BadOptionsNameTheOption) {
+  GeneratorOptions options = cluster_options(0);
+  options.gap_fraction = -1.0;
+  EXPECT_EQ(error_of(options), "gap-fraction: must be > 0 and <= 1e6, got -1");
+  options = cluster_options(0);
+  options.cluster_size = 0;
+  EXPECT_NE(error_of(options).find("cluster-size"), std::string::npos);
+  options = cluster_options(0);
+  options.against_line = true;
+  options.boundary_gap = 0.1;
+  EXPECT_NE(error_of(options).find("boundary-gap"), std::string::npos);
+
+  options = ring_options(0);
+  options.ring_radius = 0.3;
+  const std::string both = error_of(options);
+  EXPECT_NE(both.find("ring-gap"), std::string::npos) << both;
+  EXPECT_NE(both.find("ring-radius"), std::string::npos) << both;
+  options = ring_options(0);
+  options.ring_gap = -0.01;
+  EXPECT_EQ(error_of(options).rfind("ring-gap:", 0), 0u);
+  options = ring_options(0);
+  options.ring_gap.reset();
+  options.ring_radius = 0.05;  // 12 cans of radius 0.035 need 0.1352 m
+  EXPECT_EQ(error_of(options).rfind("ring-radius:", 0), 0u) << error_of(options);
+  options = ring_options(0);
+  options.objects = 2;
+  EXPECT_EQ(error_of(options).rfind("objects:", 0), 0u);
+  options = ring_options(0);
+  options.jitter = -1.0;
+  EXPECT_EQ(error_of(options).rfind("jitter:", 0), 0u);
+  options = ring_options(0);
+  options.inside = -1;
+  EXPECT_EQ(error_of(options).rfind("inside:", 0), 0u);
+
+  // An option of another layout is a mistake, not silently ignored.
+  options = {};
+  options.ring_gap = 0.1;
+  EXPECT_EQ(error_of(options), "ring-gap: only applies to layout ring, got layout uniform");
+  options = ring_options(0);
+  options.against_line = true;
+  EXPECT_EQ(error_of(options).rfind("against-line:", 0), 0u);
+
+  EXPECT_THROW(parse_layout("hexagonal"), GeneratorError);
+  EXPECT_THROW(parse_robot_side("left"), GeneratorError);
+}
+
+TEST(GeneratorLayouts, ImpossibleFitsFailClearly) {
+  GeneratorOptions options = ring_options(0);
+  options.objects = 14;
+  options.ring_gap = 0.1;
+  options.territory_size = 0.4;
+  const std::string ring = error_of(options);
+  EXPECT_EQ(ring.rfind("ring: a ring of 14 cans with ring-gap 0.1 m has radius 0.382 m and does not fit in "
+                       "circle:0.4",
+                       0),
+            0u)
+      << ring;
+  options.objects = 9;  // fits, but leaves no room for the robot outside
+  options.territory_size = 0.4;
+  EXPECT_EQ(error_of(options).rfind("robot-side:", 0), 0u) << error_of(options);
+  options.robot_side = RobotSide::inside;
+  options.ring_gap = 0.02;  // radius 0.1316 m: too small inside for the robot
+  options.territory_size = 0.5;
+  EXPECT_NE(error_of(options).find("robot-side: inside"), std::string::npos) << error_of(options);
+  options = ring_options(0);
+  options.inside = 40;
+  options.max_attempts = 300;
+  EXPECT_NE(error_of(options).find("cannot place inside can"), std::string::npos) << error_of(options);
+
+  GeneratorOptions cluster = cluster_options(0);
+  cluster.clusters = 3;
+  cluster.cluster_size = 12;
+  cluster.gap_fraction = 1.0;
+  cluster.territory_size = 0.5;
+  cluster.max_attempts = 500;
+  const std::string clusters = error_of(cluster);
+  EXPECT_NE(clusters.find("cannot place cluster"), std::string::npos) << clusters;
+  EXPECT_NE(clusters.find("of 3"), std::string::npos) << clusters;
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include "number_text.hpp"
 
@@ -35,6 +36,28 @@ Object make_object(std::size_t index, const Vec2& position, double radius) {
   object.position = position;
   object.radius = radius;
   return object;
+}
+
+void place_robot_clear_of_objects(const GeneratorOptions& options, Rng& rng, Scenario& scenario) {
+  const geometry::Bounds bounds = scenario.territory.bounds();
+  Robot& robot = scenario.robot;
+  const double reach = robot.maneuver_radius + options.robot_gap;
+  DiscGrid grid(2.0 * options.radius_max);
+  for (const Object& object : scenario.objects) {
+    grid.add(object.disc());
+  }
+  for (int attempt = 0; attempt < options.max_attempts; ++attempt) {
+    robot.pose.position = random_point(rng, bounds);
+    robot.pose.heading = quantise(rng.uniform(-std::numbers::pi, std::numbers::pi));
+    if (scenario.territory.contains_disc({robot.pose.position, reach}) && grid.clear(robot.pose.position, reach, 0.0)) {
+      return;
+    }
+  }
+  throw GeneratorError("cannot place the robot: " + std::to_string(options.max_attempts) +
+                       " random poses all put its manoeuvre disc (radius " + number_text(robot.maneuver_radius) +
+                       " m, robot-gap " + number_text(options.robot_gap) + " m) outside " +
+                       territory_text(options) + " or on one of the " + std::to_string(scenario.objects.size()) +
+                       " cans; ask for a larger territory or fewer cans");
 }
 
 bool DiscGrid::clear(const Vec2& p, double radius, double gap) const {

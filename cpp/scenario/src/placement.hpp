@@ -37,6 +37,12 @@ std::string territory_text(const GeneratorOptions& options);
 /// `radius` [m].
 Object make_object(std::size_t index, const geometry::Vec2& position, double radius);
 
+/// Draws the robot's pose at random until its manoeuvre disc, grown by
+/// robot_gap, lies inside the territory and clear of every object already
+/// in `scenario`. Throws GeneratorError ("cannot place the robot") after
+/// max_attempts tries.
+void place_robot_clear_of_objects(const GeneratorOptions& options, Rng& rng, Scenario& scenario);
+
 /// Uniform grid of placed discs, for neighbour checks that look at nearby
 /// cells only.
 class DiscGrid {
