@@ -6,6 +6,7 @@
 #include <pybind11/stl.h>
 
 #include <numbers>
+#include <optional>
 #include <string>
 
 #include "bindings.hpp"
@@ -67,6 +68,29 @@ void set_generator_option(scenario::GeneratorOptions& options, const std::string
     options.robot_gap = value.cast<double>();
   } else if (key == "maneuver_radius") {
     options.robot.maneuver_radius = value.cast<double>();
+  } else if (key == "layout") {
+    options.layout = scenario::parse_layout(value.cast<std::string>());
+  } else if (key == "ring_gap") {
+    options.ring_gap = value.is_none() ? std::nullopt : std::optional<double>(value.cast<double>());
+  } else if (key == "ring_radius") {
+    options.ring_radius = value.is_none() ? std::nullopt : std::optional<double>(value.cast<double>());
+  } else if (key == "inside") {
+    options.inside = value.cast<int>();
+  } else if (key == "robot_side") {
+    options.robot_side = scenario::parse_robot_side(value.cast<std::string>());
+  } else if (key == "jitter") {
+    options.jitter = value.cast<double>();
+  } else if (key == "clusters") {
+    options.clusters = value.cast<int>();
+  } else if (key == "cluster_size") {
+    options.cluster_size = value.cast<int>();
+  } else if (key == "gap_fraction") {
+    options.gap_fraction = value.cast<double>();
+  } else if (key == "against_line") {
+    if (!py::isinstance<py::bool_>(value)) {
+      throw py::cast_error("against_line must be a bool");
+    }
+    options.against_line = value.cast<bool>();
   } else if (key == "max_attempts") {
     options.max_attempts = value.cast<int>();
   } else if (key == "name") {
@@ -226,6 +250,7 @@ void bind_scenario(py::module_& m) {
         return std::string(example->json);
       },
       "name"_a);
+  m.attr("DEFAULT_RING_GAP") = scenario::kDefaultRingGap;
   m.attr("SCENARIO_FORMAT") = std::string(scenario::kScenarioFormat);
   m.attr("SCENARIO_VERSION") = scenario::kScenarioVersion;
 }
