@@ -84,9 +84,11 @@ def test_columns_and_dtypes(serial_table):
 def test_scenario_columns(serial_table):
     fixed = serial_table[serial_table["scenario"] == "kegelring"]
     assert fixed["objects"].isna().all() and fixed["gap_fraction"].isna().all() and fixed["territory"].isna().all()
+    assert fixed["layout"].isna().all()
     assert (fixed["object_count"] == 8).all() and (fixed["time_limit"] == 120).all()
     generated = serial_table[serial_table["scenario"] != "kegelring"]
     assert (generated["objects"] == 4).all() and (generated["object_count"] == 4).all()
+    assert (generated["layout"] == "uniform").all()
     assert (generated["territory"] == "circle:0.8").all()
     assert (generated["gap_fraction"] == 1.0).all() and (generated["maneuver_radius"] == R_MR).all()
     assert (generated["radius_min"] == 0.035).all() and (generated["radius_max"] == 0.035).all()
@@ -237,6 +239,22 @@ def test_sweep_scenarios_generate_valid_and_as_asked(name):
             if spec.columns()["gap_fraction"] >= 1:  # the paper's sufficient condition
                 assert scenario.smallest_gap >= 2 * scenario.robot.maneuver_radius - 1e-9, where
         env.close()
+
+
+def test_the_hard_sweeps_columns_give_its_layouts():
+    specs = experiments.resolve("hard")
+    assert {spec.columns()["layout"] for spec in specs} == {"ring", "cluster"}
+    for spec in specs:
+        columns = spec.columns()
+        scenario = terraclean.generate(seed=0, **dict(spec.generator))
+        assert columns["objects"] == len(scenario.objects), spec.label
+        # The layout's gap: the ring's or the cluster's, all below the paper's 2 R_MR.
+        assert 0.2 <= columns["gap_fraction"] < 1, spec.label
+        gap = columns["gap_fraction"] * 2 * R_MR
+        if columns["layout"] == "cluster":
+            assert scenario.smallest_gap == pytest.approx(gap, abs=2e-4), spec.label
+        elif "inside" not in dict(spec.generator):
+            assert scenario.smallest_gap == pytest.approx(gap, abs=2 * 0.002 + 2e-4), spec.label
 
 
 def test_the_primitive_model_clears_every_gap_at_least_2_rmr():

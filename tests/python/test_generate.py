@@ -176,3 +176,24 @@ def test_bad_layout_flags_exit_2_naming_the_option(cli, flags, option):
     result = subprocess.run([cli, "generate", *flags], capture_output=True, text=True)
     assert result.returncode == 2, result.stderr
     assert f"terraclean generate: {option}:" in result.stderr
+
+
+def test_the_hard_sweep_generates_for_every_seed():
+    from terraclean.experiments import sweep
+
+    descriptions = sweep("hard")
+    assert 10 <= len(descriptions) <= 16
+    assert {d["layout"] for d in descriptions} == {"ring", "cluster"}
+    for description in descriptions:
+        for seed in range(50):
+            scenario = terraclean.generate(seed=seed, **description)  # no GeneratorError
+            assert scenario.objects, (description, seed)
+
+
+def test_the_hard_sweep_defeats_algorithm_3():
+    """The sweep's point: the paper's planner cannot clear these layouts."""
+    from terraclean.experiments import sweep
+
+    for description in sweep("hard"):
+        outcomes = [terraclean.plan(terraclean.generate(seed=seed, **description)).outcome for seed in range(5)]
+        assert outcomes.count("impossible") >= 4, (description, outcomes)

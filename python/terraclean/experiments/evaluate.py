@@ -28,7 +28,8 @@ COLUMNS: dict[str, str] = {
     "policy": "string",              # the policy's name (or the key of the policies dict)
     "action_mode": "string",         # "macro" or "velocity": the env it ran on
     "scenario": "string",            # the example name or path, or the generator arguments as text
-    "objects": "Int64",              # generator arguments (missing for a fixed scenario) ...
+    "layout": "string",              # generator arguments (missing for a fixed scenario): uniform, ring, cluster
+    "objects": "Int64",              # ... the objects it places
     "territory": "string",
     "min_gap": "float64",            # [m]
     "radius_min": "float64",         # [m] (generate's radius, or its range)
@@ -36,7 +37,7 @@ COLUMNS: dict[str, str] = {
     "boundary_gap": "float64",       # [m]
     "robot_gap": "float64",          # [m]
     "maneuver_radius": "float64",    # R_MR [m]
-    "gap_fraction": "float64",       # ... and min_gap / (2 R_MR)
+    "gap_fraction": "float64",       # ... and the layout's gap (min_gap, the ring's, the cluster's) / (2 R_MR)
     "episode": "int64",              # the episode's index, 0 .. episodes-1
     "seed": "int64",                 # env.reset(seed=...) (it also draws a generated scenario)
     "object_count": "int64",         # objects in the episode's scenario

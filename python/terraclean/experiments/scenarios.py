@@ -47,6 +47,7 @@ class ScenarioSpec:
         """The scenario's parameter columns (NaN/None where not generated)."""
         if self.generator is None:
             return {
+                "layout": None,
                 "objects": None,
                 "territory": None,
                 "min_gap": math.nan,
@@ -60,17 +61,41 @@ class ScenarioSpec:
         arguments = {**GENERATOR_ARGUMENTS, **dict(self.generator)}
         radius = arguments["radius"]
         low, high = (radius, radius) if not isinstance(radius, (tuple, list)) else radius
+        r_mr = float(arguments["maneuver_radius"])
         return {
-            "objects": int(arguments["objects"]),
+            "layout": str(arguments["layout"]),
+            "objects": _object_count(arguments),
             "territory": str(arguments["territory"]),
             "min_gap": float(arguments["min_gap"]),
             "radius_min": float(low),
             "radius_max": float(high),
             "boundary_gap": float(arguments["boundary_gap"]),
             "robot_gap": float(arguments["robot_gap"]),
-            "maneuver_radius": float(arguments["maneuver_radius"]),
-            "gap_fraction": round(float(arguments["min_gap"]) / (2.0 * float(arguments["maneuver_radius"])), 6),
+            "maneuver_radius": r_mr,
+            "gap_fraction": round(_layout_gap(arguments, float(high)) / (2.0 * r_mr), 6),
         }
+
+
+def _object_count(arguments: dict[str, Any]) -> int:
+    """The objects the generator places."""
+    if arguments["layout"] == "cluster":
+        return int(arguments["clusters"]) * int(arguments["cluster_size"])
+    if arguments["layout"] == "ring":
+        return int(arguments["objects"]) + int(arguments["inside"])
+    return int(arguments["objects"])
+
+
+def _layout_gap(arguments: dict[str, Any], radius_max: float) -> float:
+    """The edge gap the layout sets between neighbouring objects [m]: min_gap
+    (uniform), the ring's gap, or the gap within a cluster."""
+    if arguments["layout"] == "cluster":
+        return float(arguments["gap_fraction"]) * 2.0 * float(arguments["maneuver_radius"])
+    if arguments["layout"] == "ring":
+        if arguments["ring_radius"] is not None:
+            count = int(arguments["objects"])
+            return 2.0 * float(arguments["ring_radius"]) * math.sin(math.pi / count) - 2.0 * radius_max
+        return float(arguments["ring_gap"] if arguments["ring_gap"] is not None else terraclean._core.DEFAULT_RING_GAP)
+    return float(arguments["min_gap"])
 
 
 def _fixed(name: Any, label: str | None = None) -> ScenarioSpec:
