@@ -1,29 +1,26 @@
 #include "terraclean/scenario/generator.hpp"
 
-#include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <numbers>
-#include <unordered_map>
-#include <vector>
+#include <string>
 
+#include "layouts.hpp"
 #include "number_text.hpp"
+#include "placement.hpp"
 #include "terraclean/scenario/rng.hpp"
 #include "terraclean/scenario/validate.hpp"
 
 namespace terraclean::scenario {
 namespace {
 
-using geometry::Vec2;
+using detail::kQuantum;
 using detail::number_text;
+using detail::territory_text;
 
-/// Every generated coordinate is rounded to this step [m] (and radians), so
-/// files are short and the checks run on the numbers that are written.
-constexpr double kQuantum = 1e-4;
-
-/// Rounds to a multiple of kQuantum, as the nearest double to that decimal
-/// (so files hold 0.2478, not 0.24780000000000002).
-double quantise(double value) { return std::round(value * 1e4) / 1e4; }
+/// Largest count of objects a layout may ask for.
+constexpr long long kMostObjects = 1'000'000;
+/// Largest boundary gap [m] a cluster against the line allows: its nearest can is 1 to 3 mm from the line.
+constexpr double kLargestLineBoundaryGap = 0.001;
 
 void require(bool ok, const std::string& option, const std::string& rule, double value) {
   if (!ok) {
@@ -32,7 +29,7 @@ void require(bool ok, const std::string& option, const std::string& rule, double
 }
 
 void check_options(const GeneratorOptions& options) {
-  require(options.objects >= 0 && options.objects <= 1'000'000, "objects", "must be in [0, 1000000]",
+  require(options.objects >= 0 && options.objects <= kMostObjects, "objects", "must be in [0, 1000000]",
           options.objects);
   require(std::isfinite(options.territory_size) && options.territory_size > 0.0, "territory size", "must be > 0",
           options.territory_size);
@@ -54,109 +51,88 @@ void check_options(const GeneratorOptions& options) {
           options.robot.maneuver_radius);
 }
 
-std::string territory_text(const GeneratorOptions& options) {
-  return (options.territory == TerritoryShape::circle ? "circle:" : "square:") +
-         number_text(options.territory_size);
+/// Throws if an option of one layout is set (away from its default) for another.
+void require_layout(bool set, Layout wanted, const std::string& option, const GeneratorOptions& options) {
+  if (set && options.layout != wanted) {
+    throw GeneratorError(option + ": only applies to layout " + layout_name(wanted) + ", got layout " +
+                         layout_name(options.layout));
+  }
 }
 
-/// Uniform grid of placed discs, for constant-time neighbour checks.
-class DiscGrid {
- public:
-  explicit DiscGrid(double cell) : cell_(cell) {}
-
-  /// True if a disc at `p` with `radius` keeps `gap` from every stored disc.
-  bool clear(const Vec2& p, double radius, double gap) const {
-    const auto [cx, cy] = cell_of(p);
-    for (std::int64_t dx = -1; dx <= 1; ++dx) {
-      for (std::int64_t dy = -1; dy <= 1; ++dy) {
-        const auto it = cells_.find(key(cx + dx, cy + dy));
-        if (it == cells_.end()) {
-          continue;
-        }
-        for (const geometry::Disc& other : it->second) {
-          if ((other.center - p).norm() < other.radius + radius + gap) {
-            return false;
-          }
-        }
-      }
-    }
-    return true;
+void check_ring_options(const GeneratorOptions& options) {
+  if (options.ring_gap) {
+    require(std::isfinite(*options.ring_gap) && *options.ring_gap >= 0.0 && *options.ring_gap <= 1e6, "ring-gap",
+            "must be >= 0 and <= 1e6 m", *options.ring_gap);
   }
-
-  void add(const geometry::Disc& disc) {
-    const auto [cx, cy] = cell_of(disc.center);
-    cells_[key(cx, cy)].push_back(disc);
+  if (options.ring_radius) {
+    require(std::isfinite(*options.ring_radius) && *options.ring_radius > 0.0 && *options.ring_radius <= 1e6,
+            "ring-radius", "must be > 0 and <= 1e6 m", *options.ring_radius);
   }
-
- private:
-  std::pair<std::int64_t, std::int64_t> cell_of(const Vec2& p) const {
-    return {static_cast<std::int64_t>(std::floor(p.x() / cell_)),
-            static_cast<std::int64_t>(std::floor(p.y() / cell_))};
+  if (options.ring_gap && options.ring_radius) {
+    throw GeneratorError("ring-gap and ring-radius: give one or the other, got ring-gap " +
+                         number_text(*options.ring_gap) + " and ring-radius " + number_text(*options.ring_radius));
   }
-  static std::uint64_t key(std::int64_t x, std::int64_t y) {
-    return (static_cast<std::uint64_t>(x) << 32) ^ (static_cast<std::uint64_t>(y) & 0xffffffffULL);
+  require(options.inside >= 0 && options.inside <= kMostObjects - options.objects, "inside",
+          "must be in [0, 1000000 - objects]", options.inside);
+  require(std::isfinite(options.jitter) && options.jitter >= 0.0 && options.jitter <= 1e6, "jitter",
+          "must be >= 0 and <= 1e6 m", options.jitter);
+  if (options.layout == Layout::ring) {
+    require(options.objects >= 3, "objects", "a ring needs at least 3 cans", options.objects);
   }
-
-  double cell_;
-  std::unordered_map<std::uint64_t, std::vector<geometry::Disc>> cells_;
-};
-
-Vec2 random_point(Rng& rng, const geometry::Bounds& bounds) {
-  const double x = quantise(rng.uniform(bounds.min.x(), bounds.max.x()));
-  const double y = quantise(rng.uniform(bounds.min.y(), bounds.max.y()));
-  return {x, y};
 }
 
-void place_robot(const GeneratorOptions& options, Rng& rng, Scenario& scenario) {
-  const geometry::Bounds bounds = scenario.territory.bounds();
-  Robot& robot = scenario.robot;
-  for (int attempt = 0; attempt < options.max_attempts; ++attempt) {
-    robot.pose.position = random_point(rng, bounds);
-    robot.pose.heading = quantise(rng.uniform(-std::numbers::pi, std::numbers::pi));
-    // The robot must be able to turn where it stands: F_MR inside A.
-    if (scenario.territory.contains_disc({robot.pose.position, robot.maneuver_radius})) {
-      return;
-    }
+void check_cluster_options(const GeneratorOptions& options) {
+  require(options.clusters >= 1 && options.clusters <= kMostObjects, "clusters", "must be in [1, 1000000]",
+          options.clusters);
+  require(options.cluster_size >= 1 && options.cluster_size <= kMostObjects, "cluster-size",
+          "must be in [1, 1000000]", options.cluster_size);
+  require(static_cast<long long>(options.clusters) * options.cluster_size <= kMostObjects, "cluster-size",
+          "times clusters (" + std::to_string(options.clusters) + ") must be <= 1000000", options.cluster_size);
+  require(std::isfinite(options.gap_fraction) && options.gap_fraction > 0.0 && options.gap_fraction <= 1e6,
+          "gap-fraction", "must be > 0 and <= 1e6", options.gap_fraction);
+  if (options.against_line) {
+    require(options.boundary_gap <= kLargestLineBoundaryGap, "boundary-gap",
+            "must be <= " + number_text(kLargestLineBoundaryGap) +
+                " m with against-line (its cluster's nearest can is 1 to 3 mm from the line)",
+            options.boundary_gap);
   }
-  throw GeneratorError("cannot place the robot: its manoeuvre disc (radius " + number_text(robot.maneuver_radius) +
-                       " m) does not fit in " + territory_text(options));
 }
 
-void place_objects(const GeneratorOptions& options, Rng& rng, Scenario& scenario) {
-  const geometry::Bounds bounds = scenario.territory.bounds();
-  const Robot& robot = scenario.robot;
-  const geometry::Disc robot_disc{robot.pose.position, robot.maneuver_radius + options.robot_gap};
-  DiscGrid grid(2.0 * options.radius_max + options.min_gap);
-  for (int k = 0; k < options.objects; ++k) {
-    bool placed = false;
-    for (int attempt = 0; attempt < options.max_attempts && !placed; ++attempt) {
-      const double radius =
-          options.radius_max > options.radius_min
-              ? std::clamp(quantise(rng.uniform(options.radius_min, options.radius_max)), options.radius_min,
-                           options.radius_max)
-              : options.radius_min;
-      const Vec2 position = random_point(rng, bounds);
-      placed = scenario.territory.contains_disc({position, radius + options.boundary_gap}) &&
-               (position - robot_disc.center).norm() >= robot_disc.radius + radius &&
-               grid.clear(position, radius, options.min_gap);
-      if (placed) {
-        grid.add({position, radius});
-        Object object;
-        object.id = "o" + std::to_string(k + 1);
-        object.position = position;
-        object.radius = radius;
-        scenario.objects.push_back(object);
-      }
-    }
-    if (!placed) {
-      throw GeneratorError("cannot place object " + std::to_string(k + 1) + " of " +
-                           std::to_string(options.objects) + ": " + std::to_string(options.max_attempts) +
-                           " random positions all failed (min-gap " + number_text(options.min_gap) +
-                           " m, radius " + number_text(options.radius_min) + ".." + number_text(options.radius_max) +
-                           " m, territory " + territory_text(options) +
-                           "); ask for fewer objects, a smaller min-gap or a larger territory");
-    }
+/// The options of the ring and cluster layouts: valid, and only for their layout.
+void check_layout_options(const GeneratorOptions& options) {
+  const GeneratorOptions defaults;
+  require_layout(options.ring_gap.has_value(), Layout::ring, "ring-gap", options);
+  require_layout(options.ring_radius.has_value(), Layout::ring, "ring-radius", options);
+  require_layout(options.inside != defaults.inside, Layout::ring, "inside", options);
+  require_layout(options.robot_side != defaults.robot_side, Layout::ring, "robot-side", options);
+  require_layout(options.jitter != defaults.jitter, Layout::ring, "jitter", options);
+  require_layout(options.clusters != defaults.clusters, Layout::cluster, "clusters", options);
+  require_layout(options.cluster_size != defaults.cluster_size, Layout::cluster, "cluster-size", options);
+  require_layout(options.gap_fraction != defaults.gap_fraction, Layout::cluster, "gap-fraction", options);
+  require_layout(options.against_line, Layout::cluster, "against-line", options);
+  check_ring_options(options);
+  check_cluster_options(options);
+}
+
+/// "generated-<layout>-<territory>-<what makes the layout>-seed<seed>".
+std::string default_name(const GeneratorOptions& options) {
+  const std::string seed = "-seed" + std::to_string(options.seed);
+  switch (options.layout) {
+    case Layout::ring:
+      return "generated-ring-" + territory_text(options) + "-n" + std::to_string(options.objects) +
+             (options.inside > 0 ? "-in" + std::to_string(options.inside) : "") +
+             (options.ring_radius ? "-radius" + number_text(*options.ring_radius)
+                                  : "-gap" + number_text(detail::ring_gap_of(options))) +
+             (options.robot_side == RobotSide::inside ? "-robot-inside" : "") + seed;
+    case Layout::cluster:
+      return "generated-cluster-" + territory_text(options) + "-n" + std::to_string(options.clusters) + "x" +
+             std::to_string(options.cluster_size) + "-fraction" + number_text(options.gap_fraction) +
+             (options.against_line ? "-line" : "") + seed;
+    case Layout::uniform:
+      break;
   }
+  return "generated-" + territory_text(options) + "-n" + std::to_string(options.objects) + "-gap" +
+         number_text(options.min_gap) + seed;
 }
 
 /// The whole of `text` as a number, or a GeneratorError naming `option`.
@@ -198,18 +174,60 @@ geometry::ConvexRegion territory_of(const GeneratorOptions& options) {
              : geometry::ConvexRegion::square({0.0, 0.0}, options.territory_size);
 }
 
+Layout parse_layout(const std::string& text) {
+  if (text == "uniform") {
+    return Layout::uniform;
+  }
+  if (text == "ring") {
+    return Layout::ring;
+  }
+  if (text == "cluster") {
+    return Layout::cluster;
+  }
+  throw GeneratorError("layout: must be uniform, ring or cluster, got \"" + text + "\"");
+}
+
+std::string layout_name(Layout layout) {
+  switch (layout) {
+    case Layout::ring:
+      return "ring";
+    case Layout::cluster:
+      return "cluster";
+    case Layout::uniform:
+      break;
+  }
+  return "uniform";
+}
+
+RobotSide parse_robot_side(const std::string& text) {
+  if (text == "outside") {
+    return RobotSide::outside;
+  }
+  if (text == "inside") {
+    return RobotSide::inside;
+  }
+  throw GeneratorError("robot-side: must be outside or inside, got \"" + text + "\"");
+}
+
 Scenario generate(const GeneratorOptions& options) {
   check_options(options);
+  check_layout_options(options);
   Scenario scenario;
   scenario.territory = territory_of(options);
   scenario.robot = options.robot;
-  scenario.name = !options.name.empty()
-                      ? options.name
-                      : "generated-" + territory_text(options) + "-n" + std::to_string(options.objects) + "-gap" +
-                            number_text(options.min_gap) + "-seed" + std::to_string(options.seed);
+  scenario.name = !options.name.empty() ? options.name : default_name(options);
   Rng rng(options.seed);
-  place_robot(options, rng, scenario);
-  place_objects(options, rng, scenario);
+  switch (options.layout) {
+    case Layout::uniform:
+      detail::lay_out_uniform(options, rng, scenario);
+      break;
+    case Layout::ring:
+      detail::lay_out_ring(options, rng, scenario);
+      break;
+    case Layout::cluster:
+      detail::lay_out_clusters(options, rng, scenario);
+      break;
+  }
   require_valid(scenario, scenario.name);
   return scenario;
 }
