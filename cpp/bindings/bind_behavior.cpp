@@ -5,6 +5,7 @@
 #include <pybind11/stl.h>
 
 #include <cmath>
+#include <optional>
 #include <string>
 
 #include "bindings.hpp"
@@ -47,6 +48,9 @@ void bind_behavior(py::module_& m) {
       .def_property_readonly("wall_time", [](const SimulatedRun& r) { return r.run.wall_time; }, "[s]")
       .def_property_readonly("pushes_attempted", [](const SimulatedRun& r) { return r.run.pushes_attempted; })
       .def_property_readonly("pushes_succeeded", [](const SimulatedRun& r) { return r.run.pushes_succeeded; })
+      .def_property_readonly(
+          "pushes_unchecked", [](const SimulatedRun& r) { return r.run.pushes_unchecked; },
+          "Contact pushes made where no push met the conditions (policy 'extended' only).")
       .def_property_readonly("replans", [](const SimulatedRun& r) { return r.run.replans; })
       .def_property_readonly("collisions", [](const SimulatedRun& r) { return r.run.collisions; })
       .def_property_readonly("scenario", [](const SimulatedRun& r) { return r.scenario; })
@@ -104,12 +108,21 @@ void bind_behavior(py::module_& m) {
   m.def(
       "simulate",
       [](const scenario::Scenario& s, const std::string& policy, std::uint64_t seed, double odometry_noise,
-         const std::string& perception, double camera_tilt, double camera_noise) {
+         const std::string& perception, double camera_tilt, double camera_noise, bool group_pushes,
+         std::optional<std::size_t> contact_pushes) {
         behavior::SimulateOptions options;
         try {
           options.executive = behavior::policy_config(policy);
         } catch (const std::invalid_argument& error) {
           throw py::value_error(std::string("policy: ") + error.what());
+        }
+        if ((!group_pushes || contact_pushes) && policy != "extended") {
+          throw py::value_error("group_pushes and contact_pushes apply to policy='extended' only, got policy='" +
+                                policy + "'");
+        }
+        options.executive.planner.extended.group_pushes = group_pushes;
+        if (contact_pushes) {
+          options.executive.contact_pushes = *contact_pushes;
         }
         options.policy = policy;
         if (!(odometry_noise >= 0.0 && odometry_noise < 1.0)) {
@@ -138,12 +151,15 @@ void bind_behavior(py::module_& m) {
         return result;
       },
       "scenario"_a, py::kw_only(), "policy"_a = "primitive", "seed"_a = 0, "odometry_noise"_a = 0.0,
-      "perception"_a = "truth", "camera_tilt"_a = 0.0, "camera_noise"_a = 1.0,
+      "perception"_a = "truth", "camera_tilt"_a = 0.0, "camera_noise"_a = 1.0, "group_pushes"_a = true,
+      "contact_pushes"_a = py::none(),
       "Run the closed-loop executive (the paper's Algorithm 3, or another policy: extended, cost, minimal, naive, "
       "with C++ motion control) in the Box2D simulator until the territory is clear, nothing can be pushed, or "
       "the scenario's time limit passes. With "
       "perception='vision' the executive sees only what the detector finds in the synthetic overhead camera's "
-      "frames (camera_tilt [rad] from vertical, camera_noise 0 clean to 1 moderate).");
+      "frames (camera_tilt [rad] from vertical, camera_noise 0 clean to 1 moderate). For policy='extended', "
+      "group_pushes=False leaves out group pushes, and contact_pushes caps the contact pushes it makes where no "
+      "push meets the conditions (default 12; 0: stop as impossible there).");
 }
 
 }  // namespace terraclean::bindings

@@ -14,6 +14,7 @@
 #include "bindings.hpp"
 #include "conversions.hpp"
 #include "env_options.hpp"
+#include "terraclean/behavior/policy.hpp"
 #include "terraclean/env/env.hpp"
 #include "terraclean/env/primitive_controller.hpp"
 #include "terraclean/render/run_picture.hpp"
@@ -219,7 +220,15 @@ void bind_env(py::module_& m) {
 
   py::class_<env::PrimitiveController>(m, "PrimitiveController",
                                        "The executive following the paper's model on a velocity-mode Env.")
-      .def(py::init([](int algorithm, const std::string& order, const std::string& strategy) {
+      .def(py::init([](int algorithm, const std::string& order, const std::string& strategy,
+                       const std::optional<std::string>& policy) {
+             if (policy) {
+               try {
+                 return env::PrimitiveController(behavior::policy_config(*policy));
+               } catch (const std::invalid_argument& error) {
+                 throw py::value_error(std::string("policy: ") + error.what());
+               }
+             }
              if (strategy != "primitive" && strategy != "naive") {
                throw py::value_error("strategy must be 'primitive' or 'naive', got '" + strategy + "'");
              }
@@ -228,8 +237,9 @@ void bind_env(py::module_& m) {
              config.strategy = strategy == "naive" ? behavior::Strategy::naive : behavior::Strategy::planned;
              return env::PrimitiveController(config);
            }),
-           "algorithm"_a = 3, "order"_a = "nearest", "strategy"_a = "primitive",
-           "strategy 'naive' is the NaiveNearest baseline (no planner checks).")
+           "algorithm"_a = 3, "order"_a = "nearest", "strategy"_a = "primitive", "policy"_a = py::none(),
+           "strategy 'naive' is the NaiveNearest baseline (no planner checks). `policy` names one of the "
+           "executive's policies instead (primitive, extended, cost, minimal, naive).")
       .def("reset", &env::PrimitiveController::reset, "env"_a, py::keep_alive<1, 2>(),
            "Start on env's current episode (after env.reset()).")
       .def(

@@ -47,10 +47,27 @@ py::bytes plan_png(const PlannedScenario& planned, int width_px) {
   return png_bytes(without_gil([&] { return render::render_plan(planned.scenario, planned.plan, options); }));
 }
 
-planning::PlannerConfig config_for(int algorithm, double angle_step_deg, const std::optional<double>& grid) {
-  if (algorithm < 1 || algorithm > 3) {
-    throw py::value_error("algorithm must be 1, 2 or 3, got " + std::to_string(algorithm));
+/// The algorithm named by `value`: 1, 2, 3 (the paper's) or "extended"
+/// (also 4, and the file names "single_object", "minimal", "primitive").
+planning::Algorithm algorithm_of(const py::object& value) {
+  if (py::isinstance<py::str>(value)) {
+    const std::string name = value.cast<std::string>();
+    if (const auto algorithm = planning::algorithm_from_string(name)) {
+      return *algorithm;
+    }
+    throw py::value_error("algorithm must be 1, 2, 3 or 'extended', got '" + name + "'");
   }
+  if (py::isinstance<py::int_>(value) && !py::isinstance<py::bool_>(value)) {
+    const long number = value.cast<long>();
+    if (number >= 1 && number <= 4) {
+      return static_cast<planning::Algorithm>(number);
+    }
+  }
+  throw py::value_error("algorithm must be 1, 2, 3 or 'extended', got " + py::repr(value).cast<std::string>());
+}
+
+planning::PlannerConfig config_for(const py::object& algorithm, double angle_step_deg,
+                                   const std::optional<double>& grid, bool group_pushes) {
   if (!(angle_step_deg > 0.0 && angle_step_deg <= 180.0)) {
     throw py::value_error("angle_step_deg must be in (0, 180], got " + std::to_string(angle_step_deg));
   }
@@ -59,9 +76,13 @@ planning::PlannerConfig config_for(int algorithm, double angle_step_deg, const s
                           std::to_string(*grid));
   }
   planning::PlannerConfig config;
-  config.algorithm = static_cast<planning::Algorithm>(algorithm);
+  config.algorithm = algorithm_of(algorithm);
+  if (!group_pushes && config.algorithm != planning::Algorithm::extended) {
+    throw py::value_error("group_pushes=False applies to algorithm='extended' only");
+  }
   config.angle_step = angle_step_deg * std::numbers::pi / 180.0;
   config.grid_resolution = grid.value_or(0.0);
+  config.extended.group_pushes = group_pushes;
   return config;
 }
 
@@ -87,10 +108,17 @@ void bind_planning(py::module_& m) {
 
   py::class_<Push>(m, "Push", "One push along a clear corridor (read-only). Lengths in metres, angles in radians.")
       .def_readonly("object", &Push::object, "Object id.")
+      .def_property_readonly(
+          "kind", [](const Push& p) { return std::string(planning::to_string(p.kind)); },
+          "'out' (the paper's push), 'group' (out, carrying `carried` ahead of it) or 'relocate' (moved "
+          "`distance` and left on the territory).")
+      .def_readonly("carried", &Push::carried, "Group pushes: ids of the objects carried out with this one.")
+      .def_readonly("distance", &Push::distance, "Relocations: how far the object's centre moves [m]; else 0.")
       .def_readonly("direction", &Push::direction, "Push heading in the world frame [rad].")
       .def_readonly("rotation", &Push::rotation, "Signed angle from the minimal corridor [rad].")
       .def_property_readonly("start", [](const Push& p) { return xy(p.start); }, "Start place S [m].")
-      .def_readonly("corridor_length", &Push::corridor_length, "From the object's centre to the boundary [m].")
+      .def_readonly("corridor_length", &Push::corridor_length,
+                    "From the object's centre to the boundary; a relocation's distance [m].")
       .def_readonly("corridor_width", &Push::corridor_width, "max(2 r, 2 R_MR) [m].")
       .def_property_readonly("path", [](const Push& p) { return points(p.path); },
                              "Robot path to the start place, an (N, 2) array [m].")
@@ -98,7 +126,8 @@ void bind_planning(py::module_& m) {
       .def_property_readonly("robot_final", [](const Push& p) { return xy(p.robot_final); })
       .def_property_readonly("path_length", [](const Push& p) { return planning::path_length(p.path); }, "[m]")
       .def("__repr__", [](const Push& p) {
-        return "<Push " + p.object + ": heading " + std::to_string(p.direction * 180.0 / std::numbers::pi) +
+        return "<Push " + p.object + " (" + std::string(planning::to_string(p.kind)) + "): heading " +
+               std::to_string(p.direction * 180.0 / std::numbers::pi) +
                " deg, rotation " + std::to_string(p.rotation * 180.0 / std::numbers::pi) + " deg>";
       });
 
@@ -117,13 +146,15 @@ void bind_planning(py::module_& m) {
                              [](const PlannedScenario& p) { return std::string(planning::to_string(p.plan.outcome)); },
                              "'cleared' or 'impossible'.")
       .def_property_readonly(
-          "algorithm", [](const PlannedScenario& p) { return static_cast<int>(p.plan.algorithm); }, "1, 2 or 3.")
+          "algorithm", [](const PlannedScenario& p) { return static_cast<int>(p.plan.algorithm); },
+          "1, 2 or 3 (the paper's algorithms), or 4 (extended).")
       .def_property_readonly("pushes", [](const PlannedScenario& p) { return p.plan.pushes; })
       .def_property_readonly("remaining", [](const PlannedScenario& p) { return p.plan.remaining; })
       .def_property_readonly("scenario", [](const PlannedScenario& p) { return p.scenario; })
       .def_property_readonly(
           "stats", [](const PlannedScenario& p) { return to_python(planning::plan_to_json(p.plan)["stats"]); },
-          "planning_ms, astar_expansions, decisions, candidates.")
+          "planning_ms, astar_expansions, decisions, candidates, relocations, search_nodes, and bound (the "
+          "relocation search's bound that ran out, or None).")
       .def("to_dict", [](const PlannedScenario& p) { return to_python(planning::plan_to_json(p.plan)); },
            "The plan as the terraclean-plan JSON document.")
       .def("to_json", [](const PlannedScenario& p) { return planning::dump_plan(p.plan); }, "The plan file text.")
@@ -153,8 +184,9 @@ void bind_planning(py::module_& m) {
 
   m.def(
       "plan",
-      [](const scenario::Scenario& s, int algorithm, double angle_step_deg, const std::optional<double>& grid) {
-        planning::Planner planner(config_for(algorithm, angle_step_deg, grid));
+      [](const scenario::Scenario& s, const py::object& algorithm, double angle_step_deg,
+         const std::optional<double>& grid, bool group_pushes) {
+        planning::Planner planner(config_for(algorithm, angle_step_deg, grid, group_pushes));
         PlannedScenario planned{s, {}};
         {
           py::gil_scoped_release release;
@@ -163,9 +195,12 @@ void bind_planning(py::module_& m) {
         return planned;
       },
       "scenario"_a, py::kw_only(), "algorithm"_a = 3, "angle_step_deg"_a = 5.0, "grid"_a = py::none(),
-      "Plan the pushes that clear `scenario`: the paper's Algorithm 3 (or 1, 2) with A* paths and the kinematic "
-      "push model. `grid` is the A* cell size in metres (None: 1 cm, or the territory's size / 200 if finer). "
-      "Raises terraclean.PreconditionError when Algorithm 1 or 2 does not apply.");
+      "group_pushes"_a = true,
+      "Plan the pushes that clear `scenario` with A* paths and the kinematic push model: the paper's Algorithm "
+      "3 (or 1, 2), or algorithm='extended', beyond the paper: out, group and relocation pushes chosen by "
+      "estimated time, every one meeting the paper's conditions (group_pushes=False leaves out group pushes). "
+      "`grid` is the A* cell size in metres (None: 1 cm, or the territory's size / 200 if finer). Raises "
+      "terraclean.PreconditionError when Algorithm 1 or 2 does not apply.");
 }
 
 }  // namespace terraclean::bindings

@@ -115,8 +115,9 @@ std::optional<control::WheelSpeeds> Executive::tick(const WorldView& view) {
       scenario::Robot robot = scenario_.robot;
       robot.pose = view.robot;
       const planning::World world{scenario_.territory, view.objects};
-      const planning::Decision decision = config_.strategy == Strategy::naive ? planning::naive_push(world, robot)
-                                                                               : planner_.next_push(world, robot);
+      planning::Decision decision = config_.strategy == Strategy::naive ? planning::naive_push(world, robot)
+                                                                         : planner_.next_push(world, robot);
+      unchecked_ = false;
       if (!decision.push) {
         if (!valid_start(scenario_, view) && recoveries_ < 3) {
           // Planning needs the robot's circle clear; back away and try again.
@@ -125,10 +126,21 @@ std::optional<control::WheelSpeeds> Executive::tick(const WorldView& view) {
           recover_began_ = view.time;
           continue;
         }
-        finish(RunOutcome::impossible, describe_failures(decision), view);
-        return std::nullopt;
+        if (result_.pushes_unchecked < config_.contact_pushes) {
+          // Nothing meets the conditions: change the layout by contact.
+          planning::Decision contact = planning::naive_push(world, robot);
+          if (contact.push) {
+            decision = std::move(contact);
+            unchecked_ = true;
+            ++result_.pushes_unchecked;
+          }
+        }
+        if (!decision.push) {
+          finish(RunOutcome::impossible, describe_failures(decision), view);
+          return std::nullopt;
+        }
       }
-      skill_.start(*decision.push, view);
+      skill_.start(*decision.push, view, unchecked_);
       counted_push_ = false;
       phase_ = Phase::skill;
       continue;
@@ -156,7 +168,7 @@ std::optional<control::WheelSpeeds> Executive::tick(const WorldView& view) {
         phase_ = Phase::plan;
         break;
       case SkillStatus::push_failed:
-        if (++failures_[object] >= config_.max_failures_per_object) {
+        if (!unchecked_ && ++failures_[object] >= config_.max_failures_per_object) {
           finish(RunOutcome::failed, "pushing " + object + " failed " + std::to_string(failures_[object]) + " times",
                  view);
           return std::nullopt;

@@ -4,6 +4,14 @@
 
 namespace terraclean::behavior {
 
+namespace {
+
+/// Contact pushes the extended policy may make in a run: enough to break up
+/// a few locked clusters or rings, not enough to turn it into naive.
+constexpr std::size_t kExtendedContactPushes = 12;
+
+}  // namespace
+
 const std::vector<std::string>& policy_names() {
   static const std::vector<std::string> names{"primitive", "extended", "cost", "minimal", "naive"};
   return names;
@@ -17,6 +25,7 @@ ExecutiveConfig policy_config(std::string_view name, ExecutiveConfig base) {
     planner.order = planning::ObjectOrder::nearest;
   } else if (name == "extended") {
     planner.algorithm = planning::Algorithm::extended;
+    base.contact_pushes = kExtendedContactPushes;
   } else if (name == "cost") {
     planner.algorithm = planning::Algorithm::primitive;
     planner.order = planning::ObjectOrder::cost;

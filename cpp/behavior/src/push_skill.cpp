@@ -44,8 +44,9 @@ std::string_view to_string(SkillStatus status) {
 PushSkill::PushSkill(const scenario::Robot& robot, const PushSkillConfig& config)
     : robot_(robot), config_(config), follower_(config.control, robot), positioner_(config.control, robot) {}
 
-void PushSkill::start(const planning::Push& push, const WorldView& view) {
+void PushSkill::start(const planning::Push& push, const WorldView& view, bool contact) {
   push_ = push;
+  contact_ = contact;
   started_at_.clear();
   for (const auto& object : view.objects) {
     started_at_[object.id] = object.position;
@@ -69,7 +70,7 @@ std::optional<control::WheelSpeeds> PushSkill::update(const WorldView& view) {
     return std::nullopt;
   }
   if (phase_ == Phase::approach || phase_ == Phase::position) {
-    if (moved_since_start(view)) {
+    if (!contact_ && moved_since_start(view)) {
       status_ = SkillStatus::objects_moved;
       return std::nullopt;
     }
@@ -88,6 +89,11 @@ std::optional<control::WheelSpeeds> PushSkill::update(const WorldView& view) {
     const control::WheelSpeeds wheels = positioner_.update(view.robot);
     if (positioner_.done()) {
       const scenario::Object* target = find_object(view, push_.object);
+      if (target == nullptr || !on_territory(view, push_.object)) {
+        // It went (a contact push's approach, or perception lost it): plan again.
+        status_ = SkillStatus::objects_moved;
+        return std::nullopt;
+      }
       const Vec2 u = geometry::unit_vector(push_.direction);
       const Vec2 origin = target->position;
       const double pushed_to = (push_.object_final - origin).dot(u) - target->radius - 0.5 * robot_.footprint.length;
@@ -104,6 +110,10 @@ std::optional<control::WheelSpeeds> PushSkill::update(const WorldView& view) {
     return wheels;
   }
   const scenario::Object* target = find_object(view, push_.object);
+  if (target == nullptr) {
+    status_ = SkillStatus::push_failed;  // perception lost the object being pushed
+    return std::nullopt;
+  }
   const control::WheelSpeeds wheels = pusher_->update(view.robot, target->position);
   // A push that takes this long is stuck (the robot blocked): a failure.
   if (pusher_->finished() || view.time - phase_began_ > config_.time_limit) {

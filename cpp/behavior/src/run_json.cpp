@@ -37,7 +37,8 @@ nlohmann::ordered_json run_to_json(const RunResult& run) {
   robot["path_length"] = run.path_length;
   robot["time_outside"] = run.time_outside;
   document["robot"] = robot;
-  document["pushes"] = {{"attempted", run.pushes_attempted}, {"succeeded", run.pushes_succeeded}};
+  document["pushes"] = {
+      {"attempted", run.pushes_attempted}, {"succeeded", run.pushes_succeeded}, {"unchecked", run.pushes_unchecked}};
   document["replans"] = run.replans;
   document["collisions"] = run.collisions;
   return document;
@@ -68,6 +69,10 @@ std::string summarize(const RunResult& run) {
                 "objects out: %zu of %zu; pushes %zu attempted, %zu succeeded; %zu replans; %zu collisions\n",
                 removed, run.objects.size(), run.pushes_attempted, run.pushes_succeeded, run.replans, run.collisions);
   text << line;
+  if (run.pushes_unchecked > 0) {
+    std::snprintf(line, sizeof line, "contact pushes where no push met the conditions: %zu\n", run.pushes_unchecked);
+    text << line;
+  }
   std::snprintf(line, sizeof line, "robot: travelled %.2f m, %.1f s fully outside\n", run.path_length,
                 run.time_outside);
   text << line;

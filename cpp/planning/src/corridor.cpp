@@ -14,13 +14,21 @@ double corridor_width(double object_radius, double maneuver_radius) {
 
 std::optional<Corridor> corridor_along(const geometry::ConvexRegion& territory, const Disc& object, double heading,
                                        double maneuver_radius) {
-  if (!territory.contains(object.center)) {
-    return std::nullopt;
-  }
   Corridor corridor;
   corridor.origin = object.center;
   corridor.heading = wrap_angle(heading);
   corridor.direction = geometry::unit_vector(corridor.heading);
+  if (!territory.contains(object.center)) {
+    // A centre already beyond the line: only headings that go on away from
+    // the territory have a corridor, of length 0. (A plan's objects start
+    // inside; the live loop meets objects left astride the line.)
+    if (territory.disc_outside(object) || territory.ray_exit(object.center, corridor.direction)) {
+      return std::nullopt;
+    }
+    corridor.length = 0.0;
+    corridor.width = corridor_width(object.radius, maneuver_radius);
+    return corridor;
+  }
   const auto exit = territory.ray_exit(object.center, corridor.direction);
   corridor.length = exit ? exit->distance : 0.0;
   corridor.width = corridor_width(object.radius, maneuver_radius);
@@ -28,6 +36,10 @@ std::optional<Corridor> corridor_along(const geometry::ConvexRegion& territory, 
 }
 
 double minimal_corridor_heading(const geometry::ConvexRegion& territory, const Vec2& center) {
+  if (!territory.contains(center)) {
+    const Vec2 away = center - territory.nearest_boundary_point(center);  // straight on out
+    return std::atan2(away.y(), away.x());
+  }
   Vec2 towards = territory.nearest_boundary_point(center) - center;
   if (towards.norm() <= 1e-12 * (1.0 + territory.extent())) {
     // On the boundary every outward heading has length 0. Take the outward

@@ -146,10 +146,15 @@ GroupTravel group_travel(const geometry::ConvexRegion& territory, const Disc& ob
   GroupTravel result;
   result.travel = face + object.radius;
   for (const Disc& other : carried) {
-    const double ahead = (other.center - object.center).dot(direction);
-    result.carried.push_back(other.center + direction * std::max(0.0, face - (ahead - other.radius)));
+    result.carried.push_back(carried_final(object, other, direction, result.travel));
   }
   return result;
+}
+
+Vec2 carried_final(const Disc& object, const Disc& other, const Vec2& direction, double travel) {
+  const double face = travel - object.radius;
+  const double ahead = (other.center - object.center).dot(direction);
+  return other.center + direction * std::max(0.0, face - (ahead - other.radius));
 }
 
 std::optional<PushResult> relocation_push(const geometry::ConvexRegion& territory, const Disc& object,

@@ -1,13 +1,16 @@
 /// A plan drawn over its scenario's top-down picture.
 ///
-/// Layers, bottom to top: the corridors, tinted (PAPER.md, Definition 3);
-/// the red rings of the objects left behind; for each push the robot's path,
-/// the start place S with F_MR dashed around it (Definitions 2 and 6), the push
-/// arrow and the object's final position as a hollow circle; the push
-/// numbers; the reasons of the objects left behind. Below the picture, a
-/// strip with the caption and a key, so that they hide none of the plan.
-/// Sizes follow the picture, as in top_down.cpp, so that small and large
-/// pictures look alike.
+/// Layers, bottom to top: the corridors, tinted (docs/model.md, Definition
+/// 3), a relocation's in teal; the red rings of the objects left behind; for
+/// each push the robot's path, the start place S with F_MR dashed around it
+/// (Definitions 2 and 6), the push arrow and the object's final position as a
+/// hollow circle (a relocation: a teal arrow that ends inside, at the dashed
+/// target disc; a group push: a thin arrow for each object it carries out);
+/// the push numbers; the reasons of the objects left behind. Each push starts
+/// from where the plan has left its objects (a relocated one from its
+/// target). Below the picture, a strip with the caption and a key, so that
+/// they hide none of the plan. Sizes follow the picture, as in top_down.cpp,
+/// so that small and large pictures look alike.
 
 #include "terraclean/render/plan_overlay.hpp"
 
@@ -20,6 +23,7 @@
 #include <vector>
 
 #include "terraclean/geometry/oriented_rect.hpp"
+#include "terraclean/planning/kinematic_push.hpp"
 
 namespace terraclean::render {
 namespace {
@@ -34,6 +38,7 @@ const cv::Scalar kCorridor(40, 205, 250);      // corridor tint: warm yellow
 const cv::Scalar kCorridorEdge(0, 150, 215);   // corridor outline: gold
 const cv::Scalar kPath(205, 95, 0);            // robot path, start place, its F_MR: strong blue
 const cv::Scalar kPush(170, 20, 160);          // push arrow and final position: purple
+const cv::Scalar kRelocation(150, 140, 0);     // a relocation's corridor, arrow and target: teal
 const cv::Scalar kRemaining(0, 0, 225);        // objects left behind: red
 const cv::Scalar kBadge(45, 45, 45);           // push number disc: near black
 const cv::Scalar kBadgeText(255, 255, 255);
@@ -80,11 +85,25 @@ std::map<std::string, const scenario::Object*, std::less<>> objects_by_id(const 
 /// The push's unit direction u.
 Vec2 push_axis(const Push& push) { return geometry::unit_vector(push.direction); }
 
-/// The corridor (Definition 3): from the object's initial centre along u,
+/// The corridor (Definition 3): from the object's centre `from` along u,
 /// `corridor_length` long and `corridor_width` wide.
-geometry::OrientedRect corridor_of(const Push& push, const scenario::Object& object) {
-  const Vec2 end = object.position + push.corridor_length * push_axis(push);
-  return geometry::OrientedRect::from_axis(object.position, end, push.corridor_width);
+geometry::OrientedRect corridor_of(const Push& push, const Vec2& from) {
+  const Vec2 end = from + push.corridor_length * push_axis(push);
+  return geometry::OrientedRect::from_axis(from, end, push.corridor_width);
+}
+
+/// Where each object is when each push begins: the scenario's positions,
+/// moved by the plan's relocations.
+std::vector<std::map<std::string, Vec2, std::less<>>> positions_before(const scenario::Scenario& scenario,
+                                                                       const Plan& plan) {
+  std::map<std::string, Vec2, std::less<>> where;
+  for (const scenario::Object& object : scenario.objects) where.emplace(object.id, object.position);
+  std::vector<std::map<std::string, Vec2, std::less<>>> before;
+  for (const Push& push : plan.pushes) {
+    before.push_back(where);
+    if (push.kind == planning::PushKind::relocate) where[push.object] = push.object_final;
+  }
+  return before;
 }
 
 /// A reason as words: "no_clear_corridor" becomes "no clear corridor".
@@ -101,7 +120,7 @@ geometry::Disc remaining_ring(const scenario::Object& object, const Sizes& sizes
 
 /// The push number in a dark disc beside the object, on the side of the
 /// corridor away from the object's id label (which sits to its upper right).
-void draw_push_number(Canvas& canvas, const Push& push, const scenario::Object& object, std::size_t number,
+void draw_push_number(Canvas& canvas, const Push& push, const Vec2& position, double radius, std::size_t number,
                       const Sizes& sizes) {
   const double text_px = 0.016 * sizes.unit;
   if (text_px < kMinTextPx) return;
@@ -111,7 +130,7 @@ void draw_push_number(Canvas& canvas, const Push& push, const scenario::Object& 
   const Vec2 u = push_axis(push);
   Vec2 side(-u.y(), u.x());
   if (side.x() + side.y() > 0.0) side = -side;
-  const Vec2 centre = object.position + side * (object.radius + sizes.metres(radius_px + 2.0 * sizes.thin));
+  const Vec2 centre = position + side * (radius + sizes.metres(radius_px + 2.0 * sizes.thin));
   canvas.fill_disc({centre, sizes.metres(radius_px)}, kBadge);
   const cv::Point2d c = canvas.to_pixel(centre);
   canvas.text(canvas.to_world({c.x - 0.5 * text.width, c.y + 0.5 * text.height}), label, kBadgeText, text_px);
@@ -156,8 +175,13 @@ void draw_swatch(Canvas& canvas, std::size_t entry, double left, double y, doubl
       canvas.arrow(world(left, y), world(left + 0.62 * swatch, y), kPush, sizes.bold);
       canvas.stroke_disc({world(right - 0.22 * row, y), sizes.metres(0.22 * row)}, kPush, sizes.thin);
       break;
-    default:
+    case 4:
       canvas.stroke_disc({world(0.5 * (left + right), y), sizes.metres(0.28 * row)}, kRemaining, sizes.bold);
+      break;
+    default:
+      canvas.arrow(world(left, y), world(left + 0.62 * swatch, y), kRelocation, sizes.bold);
+      canvas.stroke_disc({world(right - 0.22 * row, y), sizes.metres(0.22 * row)}, kRelocation, sizes.thin,
+                         /*dashed=*/true);
       break;
   }
 }
@@ -169,8 +193,12 @@ void draw_footer(Canvas& canvas, const Plan& plan, const Sizes& sizes) {
   const double text_px = 0.016 * sizes.unit;
   const double caption_px = 0.021 * sizes.unit;
   if (text_px < kMinTextPx + 1.0) return;
-  const std::string_view entries[] = {"corridor", "robot path", "start S and F_MR", "push, final position",
-                                      "not pushed"};
+  const bool relocations = std::any_of(plan.pushes.begin(), plan.pushes.end(), [](const Push& push) {
+    return push.kind == planning::PushKind::relocate;
+  });
+  std::vector<std::string_view> entries{"corridor", "robot path", "start S and F_MR", "push, final position",
+                                        "not pushed"};
+  if (relocations) entries.push_back("relocation, target");
   const double row = 2.0 * text_px;
   const double swatch = 3.2 * text_px;
   const double gap = 0.6 * text_px;
@@ -202,7 +230,7 @@ void draw_footer(Canvas& canvas, const Plan& plan, const Sizes& sizes) {
   const double caption_baseline = top + margin + 0.5 * (caption_row + caption_px);
   canvas.text_px({static_cast<int>(sizes.pad), static_cast<int>(std::lround(caption_baseline))}, plan_caption(plan),
                  plan.outcome == planning::Outcome::cleared ? kCleared : kNotCleared, caption_px);
-  for (std::size_t i = 0; i < std::size(entries); ++i) {
+  for (std::size_t i = 0; i < entries.size(); ++i) {
     const auto [left, entry_line] = places[i];
     const double y = top + margin + caption_row + row * (entry_line + 0.5);
     draw_swatch(canvas, i, left, y, swatch, row, sizes);
@@ -240,7 +268,12 @@ void require_plan_objects(const scenario::Scenario& scenario, const Plan& plan) 
       unknown += (unknown.empty() ? "" : ", ") + path + " \"" + id + "\"";
     }
   };
-  for (std::size_t i = 0; i < plan.pushes.size(); ++i) check(plan.pushes[i].object, "/pushes/" + std::to_string(i));
+  for (std::size_t i = 0; i < plan.pushes.size(); ++i) {
+    check(plan.pushes[i].object, "/pushes/" + std::to_string(i));
+    for (std::size_t k = 0; k < plan.pushes[i].carried.size(); ++k) {
+      check(plan.pushes[i].carried[k], "/pushes/" + std::to_string(i) + "/carried/" + std::to_string(k));
+    }
+  }
   for (std::size_t i = 0; i < plan.remaining.size(); ++i) {
     check(plan.remaining[i].object, "/remaining/" + std::to_string(i));
   }
@@ -266,24 +299,42 @@ void draw_plan(Canvas& canvas, const scenario::Scenario& scenario, const Plan& p
   const Sizes sizes(canvas);
   const double maneuver_radius = scenario.robot.maneuver_radius;
 
-  for (const Push& push : plan.pushes) {
-    const geometry::OrientedRect corridor = corridor_of(push, *objects.at(push.object));
-    canvas.fill_rect_translucent(corridor, kCorridor, kCorridorOpacity);
-    canvas.stroke_rect(corridor, kCorridorEdge, 1);
+  const auto before = positions_before(scenario, plan);
+  for (std::size_t i = 0; i < plan.pushes.size(); ++i) {
+    const Push& push = plan.pushes[i];
+    const bool relocation = push.kind == planning::PushKind::relocate;
+    const geometry::OrientedRect corridor = corridor_of(push, before[i].at(push.object));
+    canvas.fill_rect_translucent(corridor, relocation ? kRelocation : kCorridor, kCorridorOpacity);
+    canvas.stroke_rect(corridor, relocation ? kRelocation : kCorridorEdge, 1);
   }
   for (const Remaining& remaining : plan.remaining) {
     canvas.stroke_disc(remaining_ring(*objects.at(remaining.object), sizes), kRemaining, sizes.bold);
   }
-  for (const Push& push : plan.pushes) {
-    const scenario::Object& object = *objects.at(push.object);
+  for (std::size_t i = 0; i < plan.pushes.size(); ++i) {
+    const Push& push = plan.pushes[i];
+    const double radius = objects.at(push.object)->radius;
+    const Vec2& from = before[i].at(push.object);
     canvas.polyline(push.path, kPath, sizes.bold);
     canvas.stroke_disc({push.start, maneuver_radius}, kPath, sizes.thin, /*dashed=*/true);
     canvas.fill_disc({push.start, sizes.metres(1.5 * sizes.bold)}, kPath);
-    canvas.arrow(object.position, push.object_final, kPush, sizes.bold);
-    canvas.stroke_disc({push.object_final, object.radius}, kPush, sizes.thin);
+    if (push.kind == planning::PushKind::relocate) {
+      canvas.arrow(from, push.object_final, kRelocation, sizes.bold);
+      canvas.stroke_disc({push.object_final, radius}, kRelocation, sizes.bold, /*dashed=*/true);
+      continue;
+    }
+    canvas.arrow(from, push.object_final, kPush, sizes.bold);
+    canvas.stroke_disc({push.object_final, radius}, kPush, sizes.thin);
+    const double travel = (push.object_final - from).norm();
+    for (const std::string& id : push.carried) {
+      const geometry::Disc carried{before[i].at(id), objects.at(id)->radius};
+      const Vec2 end = planning::carried_final({from, radius}, carried, push_axis(push), travel);
+      canvas.arrow(carried.center, end, kPush, sizes.thin);
+      canvas.stroke_disc({end, carried.radius}, kPush, sizes.thin);
+    }
   }
   for (std::size_t i = 0; i < plan.pushes.size(); ++i) {
-    draw_push_number(canvas, plan.pushes[i], *objects.at(plan.pushes[i].object), i + 1, sizes);
+    const Push& push = plan.pushes[i];
+    draw_push_number(canvas, push, before[i].at(push.object), objects.at(push.object)->radius, i + 1, sizes);
   }
   for (const Remaining& remaining : plan.remaining) {
     draw_reason(canvas, remaining, *objects.at(remaining.object), sizes);

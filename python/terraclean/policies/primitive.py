@@ -66,11 +66,13 @@ class PrimitivePolicy:
         self.algorithm = algorithm
         self.order = order
         self._controller = (
-            _core.PrimitiveController(algorithm=algorithm, order=order, strategy=self._strategy)
-            if self.action_mode == "velocity"
-            else None
+            _core.PrimitiveController(**self._controller_arguments()) if self.action_mode == "velocity" else None
         )
         self._episode = -1
+
+    def _controller_arguments(self) -> dict[str, Any]:
+        """How the C++ executive is made, in velocity mode."""
+        return {"algorithm": self.algorithm, "order": self.order, "strategy": self._strategy}
 
     def reset(self, seed: int | None = None) -> None:
         """Forget the current episode; the next act() starts afresh."""

@@ -41,6 +41,13 @@ struct ExecutiveConfig {
   double path_time_limit = 30.0;            ///< Longest time to reach one start place, or to push, before re-planning [s].
   double max_time_outside = 5.0;            ///< The run fails after this long fully outside at a stretch [s].
   double relocate_tolerance = 0.03;         ///< A relocated object this close to its target is placed [m].
+  /// Where the planner finds no push that meets the conditions, and the
+  /// robot stands where paths can start, make a contact push instead: the
+  /// nearest object along its minimal corridor with none of the checks (as
+  /// naive does), counted in RunResult::pushes_unchecked, then plan again.
+  /// At most this many in a run (0: never, the paper's behaviour: stop as
+  /// impossible).
+  std::size_t contact_pushes = 0;
 
   /// The push skill's settings from these.
   PushSkillConfig skill() const { return {control, moved_tolerance, path_time_limit, relocate_tolerance}; }
@@ -95,6 +102,7 @@ class Executive {
   double recover_began_ = 0.0;
   int recoveries_ = 0;
   bool counted_push_ = false;
+  bool unchecked_ = false;  // the current skill is a contact push
   scenario::Pose last_pose_;
 };
 

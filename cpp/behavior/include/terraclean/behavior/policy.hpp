@@ -5,7 +5,9 @@
 ///  - "primitive": the paper's model, Algorithm 3: the nearest object that
 ///    can be pushed, its corridor turned from T_min until clear, A*;
 ///  - "extended": beyond the paper: out, group and relocation pushes chosen
-///    by estimated time (docs/planning.md, "Beyond the paper");
+///    by estimated time (docs/planning.md, "Beyond the paper"); where no
+///    push meets the conditions at all (a locked cluster or ring), up to 12
+///    contact pushes in a run (ExecutiveConfig::contact_pushes);
 ///  - "cost": Algorithm 3 taking the object of least path plus push length;
 ///  - "minimal": Algorithm 2's search alone (T_min only), on any layout;
 ///  - "naive": the NaiveNearest baseline, T_min of the nearest object with

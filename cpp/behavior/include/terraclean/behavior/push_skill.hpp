@@ -45,8 +45,10 @@ class PushSkill {
  public:
   PushSkill(const scenario::Robot& robot, const PushSkillConfig& config);
 
-  /// Begins `push` (a plan's push of one of `view`'s objects) from the state `view`.
-  void start(const planning::Push& push, const WorldView& view);
+  /// Begins `push` (a plan's push of one of `view`'s objects) from the state
+  /// `view`. A `contact` push (one that does not meet the conditions, so
+  /// expects to move objects on its way) does not end when objects move.
+  void start(const planning::Push& push, const WorldView& view, bool contact = false);
 
   /// The wheel speeds [m/s] to drive for one control period, or nullopt
   /// when the skill has just ended; then status() says how.
@@ -69,6 +71,7 @@ class PushSkill {
   planning::Push push_;
   std::map<std::string, Vec2> started_at_;  // where each object was when the skill began
   Phase phase_ = Phase::approach;
+  bool contact_ = false;
   SkillStatus status_ = SkillStatus::succeeded;
   double phase_began_ = 0.0;
 };

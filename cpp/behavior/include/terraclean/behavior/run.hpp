@@ -47,6 +47,7 @@ struct RunResult {
   double time_outside = 0.0;      ///< Time the robot's body spent fully outside [s].
   std::size_t pushes_attempted = 0;
   std::size_t pushes_succeeded = 0;
+  std::size_t pushes_unchecked = 0; ///< Contact pushes made where no push met the conditions (ExecutiveConfig::contact_pushes).
   std::size_t replans = 0;        ///< Plans made again because objects moved or a push failed.
   std::size_t collisions = 0;     ///< Robot-object contacts begun.
   std::vector<TrajectoryPoint> trajectory;  ///< The robot's pose, sampled every control period.

@@ -31,13 +31,16 @@ struct Corridor {
 /// w = max(w_O, w_MR) = max(2 r, 2 R_MR) [m].
 double corridor_width(double object_radius, double maneuver_radius);
 
-/// The corridor of `object` along `heading` [rad]. nullopt if the object's
-/// centre lies outside the territory.
+/// The corridor of `object` along `heading` [rad]. For a centre already
+/// beyond the boundary (an object astride the line), a corridor of length 0
+/// for headings that lead on away from the territory; nullopt for the
+/// others, and for an object fully outside.
 std::optional<Corridor> corridor_along(const geometry::ConvexRegion& territory, const Disc& object, double heading,
                                        double maneuver_radius);
 
 /// Heading [rad] of the minimal corridor T_min: towards the boundary point
-/// nearest to `center` (docs/model.md, Definition 4). Where several boundary
+/// nearest to `center` (docs/model.md, Definition 4); for a centre beyond
+/// the boundary, straight on away from that point. Where several boundary
 /// points are nearest (a circle's centre), the one that
 /// ConvexRegion::nearest_boundary_point picks.
 double minimal_corridor_heading(const geometry::ConvexRegion& territory, const Vec2& center);

@@ -69,6 +69,10 @@ struct GroupTravel {
   std::vector<Vec2> carried;   ///< Each carried object's final centre [m], in the order given.
 };
 
+/// Where a carried object `other` ends when the pushed `object` travels
+/// `travel` [m] along the unit `direction` (the face ending at travel - r).
+Vec2 carried_final(const Disc& object, const Disc& other, const Vec2& direction, double travel);
+
 /// The travel of a group push of `object` carrying `carried` (each ahead of
 /// it, in the front band) along the unit `direction`.
 GroupTravel group_travel(const geometry::ConvexRegion& territory, const Disc& object, std::span<const Disc> carried,
