@@ -50,10 +50,13 @@ def test_plan_fields_are_python_values():
     assert math.isclose(push.path_length, float(np.linalg.norm(np.diff(push.path, axis=0), axis=1).sum()))
     assert len(push.start) == 2 and len(push.object_final) == 2 and len(push.robot_final) == 2
     assert plan.algorithm == 3
-    assert set(plan.stats) == {"planning_ms", "astar_expansions", "decisions", "candidates"}
+    assert set(plan.stats) == {
+        "planning_ms", "astar_expansions", "decisions", "candidates", "relocations", "search_nodes", "bound"
+    }
+    assert push.kind == "out" and push.carried == [] and push.distance == 0.0
     assert "fig7" in repr(plan) and "cleared" in plan.summary()
     document = plan.to_dict()
-    assert document["format"] == "terraclean-plan" and document["version"] == 1
+    assert document["format"] == "terraclean-plan" and document["version"] == 2
     assert json.loads(plan.to_json()) == document
 
 
@@ -88,7 +91,9 @@ def test_algorithm_preconditions_raise_with_their_name():
 @pytest.mark.parametrize(
     "options, message",
     [
-        ({"algorithm": 4}, "algorithm must be 1, 2 or 3"),
+        ({"algorithm": 5}, "algorithm must be 1, 2, 3 or 'extended'"),
+        ({"algorithm": "fastest"}, "algorithm must be 1, 2, 3 or 'extended', got 'fastest'"),
+        ({"algorithm": 3, "group_pushes": False}, "group_pushes=False applies to algorithm='extended' only"),
         ({"angle_step_deg": 0}, "angle_step_deg must be in (0, 180]"),
         ({"angle_step_deg": 181}, "angle_step_deg"),
         ({"grid": -0.01}, "grid must be"),

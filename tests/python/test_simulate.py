@@ -36,8 +36,10 @@ def test_same_seed_same_run():
 
 def test_bad_arguments_are_named():
     scenario = terraclean.Scenario.load("fig7")
-    with pytest.raises(ValueError, match="policy must be 'primitive'"):
+    with pytest.raises(ValueError, match='unknown policy "random"; known: primitive, extended, cost, minimal, naive'):
         terraclean.simulate(scenario, policy="random")
+    with pytest.raises(ValueError, match="apply to policy='extended' only"):
+        terraclean.simulate(scenario, policy="primitive", contact_pushes=0)
     with pytest.raises(ValueError, match="odometry_noise"):
         terraclean.simulate(scenario, odometry_noise=-1)
 
