@@ -40,3 +40,8 @@ terraclean_target_defaults(bench_vision_detect)
 add_executable(bench_vision_accuracy vision_accuracy.cpp)
 target_link_libraries(bench_vision_accuracy PRIVATE terraclean::vision)
 terraclean_target_defaults(bench_vision_accuracy)
+
+# The extended planner's decision and plan times (plain main).
+add_executable(bench_extended_planner_timing extended_planner_timing.cpp)
+target_link_libraries(bench_extended_planner_timing PRIVATE terraclean::planning)
+terraclean_target_defaults(bench_extended_planner_timing)

@@ -77,6 +77,7 @@ void add_generate_command(CLI::App& app, int& status) {
                       "Placement tries per object (or ring, or cluster) before giving up")
       ->capture_default_str();
   command->add_option("--name", options.name, "Scenario name (default: from the options)");
+  command->add_option("--time-limit", options.time_limit, "The scenario's time limit [s]")->capture_default_str();
   command->add_option("-o,--output", args->output, "Scenario file to write (default: standard output)");
   command->callback([args, ring_gap, ring_radius, &status] {
     status = run_reporting_errors([&] {

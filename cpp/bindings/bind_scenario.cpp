@@ -95,6 +95,8 @@ void set_generator_option(scenario::GeneratorOptions& options, const std::string
     options.max_attempts = value.cast<int>();
   } else if (key == "name") {
     options.name = value.is_none() ? "" : value.cast<std::string>();
+  } else if (key == "time_limit") {
+    options.time_limit = value.cast<double>();
   } else {
     throw py::type_error("generate() got an unexpected keyword argument '" + key + "'");
   }

@@ -29,6 +29,7 @@ def generate(
     against_line: bool = False,
     max_attempts: int = 20000,
     name: str | None = None,
+    time_limit: float = 120.0,
 ) -> _core.Scenario:
     """Draw a random valid scenario.
 
@@ -86,6 +87,8 @@ def generate(
         max_attempts: random placements tried per object (or per ring, or
             cluster) before giving up.
         name: scenario name; by default one is made from the arguments.
+        time_limit: the scenario's time limit [s] (the env truncates an
+            episode there, and ``simulate`` stops).
 
     Raises:
         GeneratorError: (a ValueError) for an invalid argument (the message
@@ -114,4 +117,5 @@ def generate(
         against_line=against_line,
         max_attempts=max_attempts,
         name=name,
+        time_limit=time_limit,
     )

@@ -152,51 +152,6 @@ void OccupancyGrid::remove_obstacle(const Disc& object, std::vector<std::size_t>
   });
 }
 
-bool OccupancyGrid::segment_free(const Vec2& a, const Vec2& b) const {
-  // Walk the cells the segment crosses (a grid traversal in cell units);
-  // where it passes a cell corner, both cells beside the corner count.
-  const Vec2 from = (a - origin_) / resolution_;
-  const Vec2 to = (b - origin_) / resolution_;
-  int x = static_cast<int>(std::floor(from.x()));
-  int y = static_cast<int>(std::floor(from.y()));
-  const int end_x = static_cast<int>(std::floor(to.x()));
-  const int end_y = static_cast<int>(std::floor(to.y()));
-  const auto open = [&](int cx, int cy) { return free({cx, cy}); };
-  if (!open(x, y)) {
-    return false;
-  }
-  const Vec2 d = to - from;
-  const int step_x = d.x() > 0.0 ? 1 : -1;
-  const int step_y = d.y() > 0.0 ? 1 : -1;
-  constexpr double kInfinity = std::numeric_limits<double>::infinity();
-  const double delta_x = d.x() != 0.0 ? std::abs(1.0 / d.x()) : kInfinity;
-  const double delta_y = d.y() != 0.0 ? std::abs(1.0 / d.y()) : kInfinity;
-  double next_x = d.x() != 0.0 ? ((d.x() > 0.0 ? x + 1 - from.x() : from.x() - x) * delta_x) : kInfinity;
-  double next_y = d.y() != 0.0 ? ((d.y() > 0.0 ? y + 1 - from.y() : from.y() - y) * delta_y) : kInfinity;
-  // The cell count bounds the walk, whatever rounding does.
-  for (int steps = std::abs(end_x - x) + std::abs(end_y - y) + 2; steps > 0 && (x != end_x || y != end_y); --steps) {
-    if (next_x < next_y) {
-      x += step_x;
-      next_x += delta_x;
-    } else if (next_y < next_x) {
-      y += step_y;
-      next_y += delta_y;
-    } else {
-      if (!open(x + step_x, y) || !open(x, y + step_y)) {
-        return false;
-      }
-      x += step_x;
-      y += step_y;
-      next_x += delta_x;
-      next_y += delta_y;
-    }
-    if (!open(x, y)) {
-      return false;
-    }
-  }
-  return x == end_x && y == end_y;
-}
-
 std::optional<GridCell> OccupancyGrid::cell_of(const Vec2& p) const {
   const double x = std::floor((p.x() - origin_.x()) / resolution_);
   const double y = std::floor((p.y() - origin_.y()) / resolution_);

@@ -124,11 +124,6 @@ FreeComponents& PathFinder::exact_components() {
 }
 
 bool PathFinder::segment_clear(const Vec2& a, const Vec2& b, ObjectIndex& objects) const {
-  // Every cell the segment passes through free proves it clear, the cells
-  // being free for a robot anywhere in them; otherwise exact geometry decides.
-  if (grid_ready_ && !needs_sync_ && grid_.segment_free(a, b)) {
-    return true;
-  }
   return geometry::swept_disc_inside(*territory_, a, b, body_radius_) &&
          !objects.sweep_meets(a, b, body_radius_).has_value();
 }

@@ -77,17 +77,22 @@ OutCandidate examine_out(PlanningState& state, std::size_t i, double minimal, do
   }
   std::vector<std::size_t> crowding;
   state.index().disc_all(maneuver_area, i, crowding);
+  std::sort(crowding.begin(), crowding.end());
+  note_blockers(result.blockers, crowding, enough);
   // Beyond the paper: the robot's body on its way from the start place to
   // the object, where neither F_MR nor the corridor covers it, meets no
   // other object either; so the robot ends the push where a path can start.
-  state.index().visit_meeting(geometry::OrientedRect::from_axis(start, disc.center, 2.0 * state.pusher().body_radius), i,
-                              [&](std::size_t j) {
-                                crowding.push_back(j);
-                                return false;
-                              });
-  std::sort(crowding.begin(), crowding.end());
-  crowding.erase(std::unique(crowding.begin(), crowding.end()), crowding.end());
-  note_blockers(result.blockers, crowding, enough);
+  if (result.blockers.size() < enough) {
+    crowding.clear();
+    state.index().visit_meeting(
+        geometry::OrientedRect::from_axis(start, disc.center, 2.0 * state.pusher().body_radius), i,
+        [&](std::size_t j) {
+          crowding.push_back(j);
+          return crowding.size() >= enough;
+        });
+    std::sort(crowding.begin(), crowding.end());
+    note_blockers(result.blockers, crowding, enough);
+  }
   // Condition 1, with the objects ahead in the front band carried instead of blocking.
   std::vector<std::size_t> in_way;
   if (result.blockers.size() < enough) {

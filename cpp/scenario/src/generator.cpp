@@ -45,6 +45,8 @@ void check_options(const GeneratorOptions& options) {
   require(std::isfinite(options.robot_gap) && options.robot_gap >= 0.0, "robot-gap", "must be >= 0",
           options.robot_gap);
   require(options.max_attempts > 0, "max-attempts", "must be > 0", options.max_attempts);
+  require(std::isfinite(options.time_limit) && options.time_limit > 0.0, "time-limit", "must be > 0 s",
+          options.time_limit);
   require(std::isfinite(options.robot.maneuver_radius) && options.robot.maneuver_radius >= options.robot.circumradius(),
           "maneuver-radius",
           "must be >= the footprint's circumscribed radius " + number_text(options.robot.circumradius()) + " m",
@@ -216,6 +218,7 @@ Scenario generate(const GeneratorOptions& options) {
   scenario.territory = territory_of(options);
   scenario.robot = options.robot;
   scenario.name = !options.name.empty() ? options.name : default_name(options);
+  scenario.time_limit = options.time_limit;
   Rng rng(options.seed);
   switch (options.layout) {
     case Layout::uniform:

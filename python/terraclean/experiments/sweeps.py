@@ -72,6 +72,11 @@ def _count() -> tuple[dict[str, Any], ...]:
     )
 
 
+#: The hard layouts' time limit [s]: long enough for a careless pusher to
+#: get there in the end, so that studies tell slow from stuck.
+HARD_TIME_LIMIT = 300.0
+
+
 def _ring(objects: int, fraction: float, territory: str, inside: int = 0) -> dict[str, Any]:
     """A closed ring of ``objects`` cans, neighbours ``fraction`` x 2 R_MR apart, the robot outside."""
     ring = {
@@ -82,6 +87,7 @@ def _ring(objects: int, fraction: float, territory: str, inside: int = 0) -> dic
         # The env moves the robot's start by up to 2 cm: it stays outside the ring.
         "robot_gap": 0.02,
         "ring_gap": round(fraction * 2.0 * MANEUVER_RADIUS, 9),
+        "time_limit": HARD_TIME_LIMIT,
     }
     return {**ring, "inside": inside} if inside else ring
 
@@ -96,6 +102,7 @@ def _cluster(clusters: int, size: int, fraction: float, territory: str, against_
         "clusters": clusters,
         "cluster_size": size,
         "gap_fraction": fraction,
+        "time_limit": HARD_TIME_LIMIT,
     }
     return {**cluster, "against_line": True} if against_line else cluster
 

@@ -47,11 +47,6 @@ class OccupancyGrid {
   Vec2 center_of(GridCell cell) const;
   bool on_grid(GridCell cell) const { return cell.x >= 0 && cell.y >= 0 && cell.x < width_ && cell.y < height_; }
   bool free(GridCell cell) const { return on_grid(cell) && blocked_[index(cell)] == 0; }
-  /// True if every cell the segment from `a` to `b` [m] passes through, or
-  /// touches, is free: then a robot centred anywhere on it is clear (the
-  /// cells being free for a robot anywhere within half a diagonal of their
-  /// centres). False says nothing.
-  bool segment_free(const Vec2& a, const Vec2& b) const;
 
  private:
   std::size_t index(GridCell cell) const {

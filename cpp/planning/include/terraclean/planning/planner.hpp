@@ -44,7 +44,7 @@ struct ExtendedConfig {
   double carried_credit = 4.0;
   /// Grid searches (A*) per decision for the pushes compared, >= 1; beyond
   /// them only pushes whose start place is in straight sight compete.
-  std::size_t path_searches = 2;
+  std::size_t path_searches = 1;
   /// The relocation search, when no out or group push exists:
   std::size_t max_depth = 3;              ///< Relocations in a row it looks ahead, >= 1.
   std::size_t max_nodes = 400;            ///< States it examines per decision, >= 1.

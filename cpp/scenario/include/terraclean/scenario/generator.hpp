@@ -58,6 +58,7 @@ struct GeneratorOptions {
 
   int max_attempts = 20000;  ///< Placement tries per object (or ring, or cluster) before giving up, > 0.
   std::string name;          ///< Scenario name; empty gives a name from the options.
+  double time_limit = 120.0; ///< The scenario's time limit [s], > 0.
 };
 
 /// The ring's edge gap [m] when neither ring_gap nor ring_radius is given.
