@@ -114,6 +114,11 @@ void PathFinder::prepare(ObjectIndex& objects) {
     }
   }
   marked_ = std::move(alive);
+  if (!components_.exact()) {
+    // Labelled afresh when next needed, as for a new grid: a kept grid then
+    // answers exactly as a new one would.
+    components_ = {};
+  }
 }
 
 FreeComponents& PathFinder::exact_components() {
