@@ -1,9 +1,15 @@
-// Condition 3: paths to the start place, exact however coarse the grid.
+// Condition 3: paths to the start place, exact however coarse the grid. A
+// finder that keeps its grid across resets, or is told of objects that left
+// or moved, answers as a fresh finder does; reachable() answers as find()
+// does. Lengths in metres.
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <numbers>
+#include <optional>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include "random_source.hpp"
@@ -121,6 +127,221 @@ TEST(PathFinder, EndPointThatIsNotAPlaceForTheRobotHasNoPath) {
   finder.reset(territory, 0.1, 0.01);
   EXPECT_FALSE(finder.find({-0.2, 0.0}, {0.25, 0.0}, index));   // on the object
   EXPECT_FALSE(finder.find({-0.2, 0.0}, {0.0, 0.45}, index));   // body leaves the territory
+}
+
+/// Random objects on a territory, kept in an index; `discs` mirrors where
+/// each one is now and `alive` whether it is still there.
+struct Layout {
+  ConvexRegion territory;
+  std::vector<Disc> discs;
+  std::vector<bool> alive;
+  ObjectIndex index;
+
+  Layout(ConvexRegion region, test::RandomSource& random, int count) : territory(std::move(region)) {
+    const geometry::Bounds bounds = territory.bounds();
+    while (static_cast<int>(discs.size()) < count) {
+      const Disc disc{random.in_box(bounds.min, bounds.max), random.uniform(0.02, 0.09)};
+      if (territory.contains(disc.center)) discs.push_back(disc);
+    }
+    alive.assign(discs.size(), true);
+    index.reset(discs, 0.3);
+  }
+  std::vector<Disc> alive_discs() const {
+    std::vector<Disc> out;
+    for (std::size_t i = 0; i < discs.size(); ++i) {
+      if (alive[i]) out.push_back(discs[i]);
+    }
+    return out;
+  }
+  Vec2 random_point(test::RandomSource& random) const {
+    const geometry::Bounds bounds = territory.bounds();
+    for (;;) {
+      const Vec2 p = random.in_box(bounds.min, bounds.max);
+      if (territory.contains(p)) return p;
+    }
+  }
+  /// Mostly a place where a robot of `body` radius fits (inside, clear of
+  /// every alive object), sometimes any point inside.
+  Vec2 random_place(test::RandomSource& random, double body) const {
+    for (int tries = 0; tries < 200 && random.uniform() < 0.9; ++tries) {
+      const Vec2 p = random_point(random);
+      bool fits = territory.contains_disc({p, body});
+      for (std::size_t i = 0; fits && i < discs.size(); ++i) {
+        fits = !alive[i] || (p - discs[i].center).norm() >= body + discs[i].radius;
+      }
+      if (fits) return p;
+    }
+    return random_point(random);
+  }
+};
+
+ConvexRegion layout_territory(int trial) {
+  switch (trial % 3) {
+    case 0: return ConvexRegion::circle({0.0, 0.0}, 0.8);
+    case 1: return ConvexRegion::square({0.2, -0.1}, 1.4);
+    default: return ConvexRegion::polygon({{-0.8, -0.5}, {0.9, -0.7}, {0.7, 0.6}, {-0.4, 0.8}});
+  }
+}
+
+/// What the fresh finder answered.
+enum class Answer { none, straight, around };
+
+/// Both finders give the same answer for (from, to), and the paths they
+/// give are exact for the objects where they are now.
+Answer expect_same_answer(PathFinder& finder, PathFinder& fresh, Layout& layout, const Vec2& from, const Vec2& to,
+                        double body, const std::string& what) {
+  const auto path = finder.find(from, to, layout.index);
+  const auto expected = fresh.find(from, to, layout.index);
+  EXPECT_EQ(path.has_value(), expected.has_value())
+      << what << ": from (" << from.x() << ", " << from.y() << ") to (" << to.x() << ", " << to.y() << ")";
+  EXPECT_EQ(finder.reachable(from, to, layout.index), expected.has_value()) << what;
+  const std::vector<Disc> alive = layout.alive_discs();
+  for (const auto* found : {&path, &expected}) {
+    if (found->has_value()) {
+      EXPECT_EQ((*found)->front(), from);
+      EXPECT_EQ((*found)->back(), to);
+      expect_exact(**found, layout.territory, alive, body);
+    }
+  }
+  EXPECT_EQ(finder.reachable_cells(from, layout.index), fresh.reachable_cells(from, layout.index)) << what;
+  return !expected ? Answer::none : expected->size() == 2 ? Answer::straight : Answer::around;
+}
+
+TEST(PathFinder, ResetAgainAfterObjectsChangedAnswersAsAFreshFinder) {
+  test::RandomSource random(61);
+  const double body = 0.0992;
+  int answers[3] = {0, 0, 0};  // by Answer
+  for (int trial = 0; trial < 9; ++trial) {
+    Layout layout(layout_territory(trial), random, 30);
+    const double resolution = std::vector<double>{0.01, 0.02, 0.045}[static_cast<std::size_t>(trial / 3)];
+    PathFinder kept;
+    kept.reset(layout.territory, body, resolution);
+    for (int query = 0; query < 10; ++query) {  // builds and uses its grid
+      kept.find(layout.random_place(random, body), layout.random_place(random, body), layout.index);
+    }
+    for (int round = 0; round < 3; ++round) {
+      // Objects leave and move (and one moves off the territory) between
+      // resets, without the finder being told: reset() must catch up.
+      for (int change = 0; change < 6; ++change) {
+        const std::size_t i = random.index(layout.discs.size());
+        if (change % 3 == 0) {
+          layout.index.remove(i);
+          layout.alive[i] = false;
+        } else {
+          const Vec2 to = change == 5 ? Vec2(5.0, 5.0) : layout.random_point(random);
+          layout.index.move(i, to);
+          layout.discs[i].center = to;
+        }
+      }
+      // The second round resets with an equal copy of the territory.
+      const ConvexRegion copy = layout.territory;
+      kept.reset(round == 1 ? copy : layout.territory, body, resolution);
+      PathFinder fresh;
+      fresh.reset(layout.territory, body, resolution);
+      for (int query = 0; query < 12; ++query) {
+        const Answer answer = expect_same_answer(kept, fresh, layout, layout.random_place(random, body),
+                                                 layout.random_place(random, body), body,
+                                                 "trial " + std::to_string(trial) + ", round " + std::to_string(round));
+        ++answers[static_cast<int>(answer)];
+      }
+      kept.reset(layout.territory, body, resolution);  // not to keep a reference to `copy`
+    }
+  }
+  EXPECT_GT(answers[0], 30) << "no path";
+  EXPECT_GT(answers[2], 30) << "a path around objects";
+}
+
+TEST(PathFinder, ReachableAgreesWithFind) {
+  test::RandomSource random(62);
+  const double body = 0.0992;
+  int yes = 0;
+  int no = 0;
+  for (int trial = 0; trial < 12; ++trial) {
+    Layout layout(layout_territory(trial), random, 20 + static_cast<int>(random.index(30)));
+    PathFinder finder;
+    finder.reset(layout.territory, body, std::vector<double>{0.01, 0.03}[static_cast<std::size_t>(trial % 2)]);
+    for (int query = 0; query < 40; ++query) {
+      const Vec2 from = layout.random_place(random, body);
+      const Vec2 to = layout.random_place(random, body);
+      // Either one asked first, so that neither relies on the other's work.
+      bool reachable = false;
+      bool found = false;
+      std::optional<std::vector<Vec2>> path;
+      if (query % 2 == 0) {
+        reachable = finder.reachable(from, to, layout.index);
+        path = finder.find(from, to, layout.index);
+      } else {
+        path = finder.find(from, to, layout.index);
+        reachable = finder.reachable(from, to, layout.index);
+      }
+      found = path.has_value();
+      if (path) expect_exact(*path, layout.territory, layout.alive_discs(), body);
+      EXPECT_EQ(reachable, found) << "trial " << trial << ", query " << query;
+      (found ? yes : no) += 1;
+      // Now and then an object leaves or moves, and the finder is told.
+      if (query % 7 == 6) {
+        const std::size_t i = random.index(layout.discs.size());
+        if (!layout.alive[i]) continue;
+        const Disc before = layout.discs[i];
+        if (query % 2 == 0) {
+          layout.index.remove(i);
+          layout.alive[i] = false;
+          finder.object_removed(before);
+        } else {
+          layout.discs[i].center = layout.random_point(random);
+          layout.index.move(i, layout.discs[i].center);
+          finder.object_moved(before, layout.discs[i]);
+        }
+      }
+    }
+  }
+  EXPECT_GT(yes, 50);
+  EXPECT_GT(no, 50);
+}
+
+TEST(PathFinder, ObjectMovedKeepsTheGridConsistent) {
+  test::RandomSource random(63);
+  const double body = 0.0992;
+  for (int trial = 0; trial < 9; ++trial) {
+    Layout layout(layout_territory(trial), random, 25);
+    const double resolution = std::vector<double>{0.01, 0.02, 0.04}[static_cast<std::size_t>(trial % 3)];
+    PathFinder finder;
+    finder.reset(layout.territory, body, resolution);
+    Vec2 from = layout.random_place(random, body);
+    Vec2 to = layout.random_place(random, body);
+    finder.find(from, to, layout.index);
+    for (int step = 0; step < 15; ++step) {
+      const std::size_t i = random.index(layout.discs.size());
+      if (!layout.alive[i]) continue;
+      const Disc before = layout.discs[i];
+      // Moves onto the last path's middle, to anywhere, or out of the way.
+      Vec2 target = layout.random_point(random);
+      if (const auto path = finder.find(from, to, layout.index); path && step % 3 == 0) {
+        target = 0.5 * ((*path)[path->size() / 2] + (*path)[(path->size() - 1) / 2]);
+      }
+      if (step % 5 == 4) {
+        layout.index.remove(i);
+        layout.alive[i] = false;
+        finder.object_removed(before);
+      } else {
+        layout.discs[i].center = target;
+        layout.index.move(i, target);
+        finder.object_moved(before, layout.discs[i]);
+      }
+      PathFinder fresh;
+      fresh.reset(layout.territory, body, resolution);
+      const std::string what = "trial " + std::to_string(trial) + ", step " + std::to_string(step);
+      expect_same_answer(finder, fresh, layout, from, to, body, what);
+      for (int query = 0; query < 4; ++query) {
+        expect_same_answer(finder, fresh, layout, layout.random_place(random, body), layout.random_place(random, body),
+                           body, what);
+      }
+      if (step % 4 == 3) {
+        from = layout.random_place(random, body);
+        to = layout.random_place(random, body);
+      }
+    }
+  }
 }
 
 }  // namespace
