@@ -146,16 +146,28 @@ TEST(OccupancyGrid, ResetFreesExactlyTheCellsInsideOnPolygons) {
   EXPECT_GT(free_cells, 10000) << "the rule was checked on free cells, not only on blocked ones";
 }
 
-TEST(OccupancyGrid, ResolutionsOnAGridOfRowsThroughEdges) {
-  // Cell centres that fall on the shrunk territory's outline, or nearly: a
-  // square whose inner edges land on cell rows and columns.
-  const ConvexRegion territory = ConvexRegion::square({0.0, 0.0}, 1.0);
-  for (const double resolution : {0.1, 0.05, 0.025, 0.02, 0.01, 1.0 / 64.0, 0.3, 1.5}) {
-    for (const double body : {0.0, 0.05, 0.1 - 0.05 * std::sqrt(0.5), 0.25, 0.5}) {
-      OccupancyGrid grid;
-      grid.reset(territory, body, resolution);
-      expect_per_cell_rule(grid, territory, {},
-                           "resolution " + std::to_string(resolution) + ", body " + std::to_string(body));
+TEST(OccupancyGrid, ShrunkOutlineThroughRowsOfCellCentres) {
+  // The unit square with the body radius chosen so that the territory
+  // shrunk by the clearance has its edges within a few nm of a row and a
+  // column of cell centres: the run ends are settled by the exact rule.
+  // The 1e-9 m is the grid's own margin against rounding.
+  const ConvexRegion square = ConvexRegion::square({0.0, 0.0}, 1.0);
+  const ConvexRegion disc = ConvexRegion::circle({0.0, 0.0}, 0.5);
+  for (const double resolution : {0.1, 0.05, 0.02, 0.01, 1.0 / 64.0}) {
+    for (int k = 1; k <= 3; ++k) {
+      // Centres lie at -0.5 + (j + 0.5) resolution; take j = k from the edge.
+      const double depth = (k + 0.5) * resolution;
+      for (const double nudge : {-3e-9, -1e-9, -1e-10, 0.0, 1e-10, 1e-9, 3e-9}) {
+        const double body = depth - resolution * std::sqrt(0.5) - 1e-9 + nudge;
+        if (body < 0.0) continue;
+        const std::string what = "resolution " + std::to_string(resolution) + ", k " + std::to_string(k) +
+                                 ", nudge " + std::to_string(nudge * 1e9) + " nm";
+        OccupancyGrid grid;
+        grid.reset(square, body, resolution);
+        expect_per_cell_rule(grid, square, {}, "square, " + what);
+        grid.reset(disc, body, resolution);  // the top and bottom rows of the circle
+        expect_per_cell_rule(grid, disc, {}, "circle, " + what);
+      }
     }
   }
 }
