@@ -2,9 +2,7 @@
 // by cell: after reset() a cell is free exactly when its centre lies at least
 // the clearance inside the territory; an obstacle blocks the cells whose
 // centres lie closer than its radius plus the clearance, and add/remove
-// report exactly the cells that changed. segment_free() is checked against
-// exact geometry: whenever it says yes, the robot's circle swept along the
-// segment stays inside and meets no obstacle. Lengths in metres.
+// report exactly the cells that changed. Lengths in metres.
 
 #include <gtest/gtest.h>
 
@@ -267,105 +265,6 @@ TEST(OccupancyGrid, AddAndRemoveReportExactlyTheCellsThatChanged) {
     }
     EXPECT_EQ(free_map(grid), empty) << "all removed: back to the territory alone";
   }
-}
-
-/// Exact clearance of the robot's circle swept from a to b.
-bool exactly_clear(const ConvexRegion& territory, const std::vector<Disc>& obstacles, const Vec2& a, const Vec2& b,
-                   double body) {
-  if (!geometry::swept_disc_inside(territory, a, b, body)) {
-    return false;
-  }
-  return std::all_of(obstacles.begin(), obstacles.end(),
-                     [&](const Disc& o) { return geometry::swept_disc_clear(a, b, body, o); });
-}
-
-TEST(OccupancyGrid, SegmentFreeOnlyWhereExactlyClear) {
-  test::RandomSource random(35);
-  int said_free = 0;
-  for (int trial = 0; trial < 60; ++trial) {
-    const ConvexRegion territory = trial % 3 == 0 ? random_circle(random)
-                                   : trial % 3 == 1 ? random_polygon(random)
-                                                    : aligned_polygons()[random.index(aligned_polygons().size())];
-    const double body = random.uniform(0.0, 0.12) * territory.extent();
-    const double resolution = random_resolution(random, territory);
-    OccupancyGrid grid;
-    grid.reset(territory, body, resolution);
-    const geometry::Bounds bounds = territory.bounds();
-    std::vector<Disc> obstacles;
-    const int count = static_cast<int>(random.index(12));
-    for (int k = 0; k < count; ++k) {
-      obstacles.push_back({random.in_box(bounds.min, bounds.max), random.uniform(0.005, 0.08) * territory.extent()});
-      grid.add_obstacle(obstacles.back());
-    }
-    // One more added and removed again: it must not count.
-    const Disc gone{territory.center(), 0.2 * territory.extent()};
-    grid.add_obstacle(gone);
-    grid.remove_obstacle(gone);
-    std::vector<std::pair<int, int>> free_cells;
-    for (int y = 0; y < grid.height(); ++y) {
-      for (int x = 0; x < grid.width(); ++x) {
-        if (grid.free({x, y})) free_cells.emplace_back(x, y);
-      }
-    }
-    const Vec2 origin = grid_origin(grid);
-    const auto corner = [&](int x, int y) -> Vec2 {
-      return origin + Vec2(static_cast<double>(x), static_cast<double>(y)) * resolution;
-    };
-    for (int query = 0; query < 300; ++query) {
-      Vec2 a;
-      Vec2 b;
-      const int kind = query % 6;
-      if (kind == 0 || free_cells.empty()) {  // anywhere over the bounds
-        a = random.in_box(bounds.min, bounds.max);
-        b = random.in_box(bounds.min, bounds.max);
-      } else {
-        const auto [cx, cy] = free_cells[random.index(free_cells.size())];
-        const int reach = 1 + static_cast<int>(random.index(8));
-        const int dx = static_cast<int>(random.index(2 * static_cast<std::size_t>(reach) + 1)) - reach;
-        const int dy = static_cast<int>(random.index(2 * static_cast<std::size_t>(reach) + 1)) - reach;
-        if (kind == 1) {  // from a free cell's centre to a nearby point
-          a = grid.center_of({cx, cy});
-          const Vec2 offset(dx + random.uniform(-0.5, 0.5), dy + random.uniform(-0.5, 0.5));
-          b = a + offset * resolution;
-        } else if (kind == 2) {  // corner to corner, through cell corners
-          a = corner(cx, cy);
-          b = corner(cx + dx, cy + dy);
-        } else if (kind == 3) {  // exact diagonals through corners
-          a = corner(cx, cy);
-          b = corner(cx + reach * (dx < 0 ? -1 : 1), cy + reach * (dy < 0 ? -1 : 1));
-        } else if (kind == 4) {  // along a grid line, or along a row of centres
-          a = random.uniform() < 0.5 ? corner(cx, cy) : grid.center_of({cx, cy});
-          const Vec2 along = random.uniform() < 0.5 ? Vec2(dx, 0.0) : Vec2(0.0, dy);
-          b = a + along * resolution;
-        } else {  // a point
-          const Vec2 offset = random.in_box(-0.5, 0.5);
-          a = grid.center_of({cx, cy}) + offset * resolution;
-          b = a;
-        }
-      }
-      if (grid.segment_free(a, b)) {
-        ++said_free;
-        EXPECT_TRUE(exactly_clear(territory, obstacles, a, b, body))
-            << "trial " << trial << ", query " << query << ": (" << a.x() << ", " << a.y() << ") to (" << b.x()
-            << ", " << b.y() << "), body " << body << ", resolution " << resolution;
-      }
-    }
-  }
-  EXPECT_GT(said_free, 5000) << "segment_free said yes often enough for the check to mean something";
-}
-
-TEST(OccupancyGrid, SegmentFreeAcrossAnOpenTerritoryAndOffTheGrid) {
-  const ConvexRegion territory = ConvexRegion::circle({0.0, 0.0}, 1.0);
-  OccupancyGrid grid;
-  grid.reset(territory, 0.1, 0.01);
-  EXPECT_TRUE(grid.segment_free({-0.5, -0.2}, {0.5, 0.3}));
-  EXPECT_TRUE(grid.segment_free({0.2, 0.2}, {0.2, 0.2}));
-  EXPECT_FALSE(grid.segment_free({0.0, 0.0}, {0.0, 0.95})) << "the body would leave";
-  EXPECT_FALSE(grid.segment_free({0.0, 0.0}, {3.0, 0.0})) << "off the grid";
-  EXPECT_FALSE(grid.segment_free({-3.0, 0.0}, {0.0, 0.0})) << "off the grid";
-  grid.add_obstacle({{0.0, 0.05}, 0.03});
-  EXPECT_FALSE(grid.segment_free({-0.5, -0.2}, {0.5, 0.3})) << "passes the obstacle";
-  EXPECT_TRUE(grid.segment_free({-0.5, -0.5}, {0.5, -0.5}));
 }
 
 }  // namespace

@@ -148,11 +148,17 @@ std::uint32_t FreeComponents::label_of(const GridView& grid, GridCell cell) {
 }
 
 bool FreeComponents::may_connect(const GridView& grid, GridCell a, GridCell b) {
+  if (!built()) {
+    return true;  // nothing known yet
+  }
   const std::uint32_t first = label_of(grid, a);
   return first != kNone && first == label_of(grid, b);
 }
 
 std::size_t FreeComponents::component_size(const GridView& grid, GridCell cell) {
+  if (!built()) {
+    return 0;
+  }
   const std::uint32_t label = label_of(grid, cell);
   return label == kNone ? 0 : size_[label];
 }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <utility>
 #include <stdexcept>
@@ -27,9 +28,9 @@ void OccupancyGrid::reset(const geometry::ConvexRegion& territory, double body_r
   const double columns = std::ceil(size.x() / resolution);
   const double rows = std::ceil(size.y() / resolution);
   if (columns * rows > kMaxCells) {
-    throw std::invalid_argument("grid resolution " + std::to_string(resolution) + " m gives " +
-                                std::to_string(static_cast<long long>(columns)) + " x " +
-                                std::to_string(static_cast<long long>(rows)) +
+    char cells[64];
+    std::snprintf(cells, sizeof cells, "%.0f x %.0f", columns, rows);
+    throw std::invalid_argument("grid resolution " + std::to_string(resolution) + " m gives " + cells +
                                 " cells for this territory; the limit is 4096 x 4096, so use a coarser grid");
   }
   width_ = std::max(1, static_cast<int>(columns));

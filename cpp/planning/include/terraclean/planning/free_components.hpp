@@ -24,9 +24,9 @@ class FreeComponents {
   /// Labels every free cell of `grid` (one pass over its rows, O(cells)).
   void build(const GridView& grid);
 
-  /// Tells the labels that the cells `freed` (row-major indices) of `grid`
-  /// have just become free: each joins the components of its free
-  /// neighbours, merging them. O(freed cells).
+  /// Tells the labels that the cells `freed` (row-major indices, each once)
+  /// of `grid` have just become free: each joins the components of its free
+  /// neighbours, merging them. O(freed cells). Nothing before build().
   void cells_freed(const GridView& grid, std::span<const std::size_t> freed);
 
   /// Tells the labels that the cells `blocked` of the grid have just become
@@ -42,7 +42,7 @@ class FreeComponents {
 
   /// False if `a` and `b` are certainly not connected (one of them blocked,
   /// or in different components). True if they are connected, or, when not
-  /// exact(), may be.
+  /// exact() or before build(), may be.
   bool may_connect(const GridView& grid, GridCell a, GridCell b);
 
   /// The number of free cells in the component of `cell` (0 if blocked), as
