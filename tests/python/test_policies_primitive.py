@@ -90,3 +90,18 @@ def test_primitive_policy_needs_a_terraclean_env():
 
 def test_the_package_exports_policies():
     assert terraclean.policies.PrimitivePolicy is policies.primitive.PrimitivePolicy
+
+
+def test_the_extended_policy_drives_the_velocity_env():
+    env = gymnasium.make("terraclean/TerritoryCleaning-v0", scenario="fig10")
+    policy = terraclean.policies.make("extended", env)
+    assert isinstance(policy, terraclean.policies.ExtendedPolicy) and policy.action_mode == "velocity"
+    observation, info = env.reset(seed=0)
+    for _ in range(3000):
+        observation, reward, terminated, truncated, info = env.step(policy.act(observation, info))
+        if terminated or truncated:
+            break
+    assert terminated, info
+    macro = gymnasium.make("terraclean/TerritoryCleaningMacro-v0")
+    with pytest.raises(ValueError, match="velocity mode"):
+        terraclean.policies.ExtendedPolicy(macro)

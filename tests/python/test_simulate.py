@@ -79,3 +79,27 @@ def test_cli_simulate_impossible_exits_1(cli):
     result = subprocess.run([cli, "simulate", "fig10", "--json"], capture_output=True, text=True, check=False)
     assert result.returncode == 1
     assert json.loads(result.stdout)["outcome"] == "impossible"
+
+
+@pytest.mark.parametrize("name", ["fig9", "fig10"])
+def test_the_extended_policy_clears_the_papers_failure_cases(name):
+    scenario = terraclean.Scenario.load(name)
+    assert terraclean.simulate(scenario).outcome != "cleared"
+    run = terraclean.simulate(scenario, policy="extended")
+    assert run.outcome == "cleared", run.reason
+    assert run.to_dict()["policy"] == "extended"
+    assert run.pushes_unchecked == 0
+
+
+def test_every_policy_runs_and_says_its_name(cli):
+    scenario = terraclean.Scenario.load("kegelring")
+    for policy in ("primitive", "extended", "cost", "minimal", "naive"):
+        document = terraclean.simulate(scenario, policy=policy).to_dict()
+        assert document["policy"] == policy
+        assert set(document["pushes"]) == {"attempted", "succeeded", "unchecked"}
+    result = subprocess.run([cli, "simulate", "fig9", "--policy", "extended", "--json"], capture_output=True,
+                            text=True, timeout=120)
+    assert result.returncode == 0, result.stderr
+    assert json.loads(result.stdout)["outcome"] == "cleared"
+    result = subprocess.run([cli, "simulate", "fig9", "--policy", "greedy"], capture_output=True, text=True, timeout=60)
+    assert result.returncode == 2 and "unknown policy \"greedy\"" in result.stderr
