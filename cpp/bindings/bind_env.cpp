@@ -165,6 +165,7 @@ void bind_env(py::module_& m) {
             }
             py::dict info = step_info(result);
             info["macro_failure"] = result.macro_failure;
+            info["truncation"] = result.truncation;
             info["pushes_attempted"] = result.pushes_attempted;
             info["pushes_succeeded"] = result.pushes_succeeded;
             info["planning_seconds"] = result.planning_seconds;

@@ -137,6 +137,7 @@ struct BatchArrays {
   py::array_t<double> planning_seconds;
   py::array_t<double> physics_seconds;
   std::vector<std::string> macro_failures;
+  std::vector<std::string> truncations;
   bool as_images = false;
   env::VectorOutputs outputs;
 
@@ -174,9 +175,11 @@ struct BatchArrays {
       planning_seconds = py::array_t<double>(n);
       physics_seconds = py::array_t<double>(n);
       macro_failures.resize(count);
+      truncations.resize(count);
       outputs.planning_seconds = {planning_seconds.mutable_data(), count};
       outputs.physics_seconds = {physics_seconds.mutable_data(), count};
       outputs.macro_failures = macro_failures;
+      outputs.truncations = truncations;
     }
   }
 
@@ -191,12 +194,16 @@ struct BatchArrays {
     if (macro) {
       info["pushes_attempted"] = pushes_attempted;
       info["pushes_succeeded"] = pushes_succeeded;
-      // An object array of str, as gymnasium.vector batches a str info.
-      py::array failures(py::dtype("O"), std::vector<py::ssize_t>{static_cast<py::ssize_t>(macro_failures.size())});
-      for (std::size_t i = 0; i < macro_failures.size(); ++i) {
-        failures[py::int_(i)] = py::str(macro_failures[i]);
-      }
-      info["macro_failure"] = failures;
+      // Object arrays of str, as gymnasium.vector batches a str info.
+      const auto strings = [](const std::vector<std::string>& values) {
+        py::array array(py::dtype("O"), std::vector<py::ssize_t>{static_cast<py::ssize_t>(values.size())});
+        for (std::size_t i = 0; i < values.size(); ++i) {
+          array[py::int_(i)] = py::str(values[i]);
+        }
+        return array;
+      };
+      info["macro_failure"] = strings(macro_failures);
+      info["truncation"] = strings(truncations);
       info["planning_seconds"] = planning_seconds;
       info["physics_seconds"] = physics_seconds;
     }

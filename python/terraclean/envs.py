@@ -87,15 +87,20 @@ class TerritoryCleaningEnv(gymnasium.Env):
 
     ``action_mode="macro"`` (``terraclean/TerritoryCleaningMacro-v0``):
     ``Discrete(K * D)``. Action ``a`` pushes the object in slot ``a // D``
-    along direction bin ``a % D``: bin 0 is the object's minimal corridor
-    T_min, bin j turns it by ``j * 360 / D`` degrees counter-clockwise
-    (``direction_bins`` D, default 8). Where the paper's Conditions 1-3 hold,
-    the C++ executive runs the whole skill in one step: the A* path to the
-    start place, turning to the push heading, the push, backing off. Where
-    they do not, the robot waits one control period (backing away if it
-    stands where no path can start). ``action_masks()`` gives the actions
-    that push (sb3-contrib's MaskablePPO uses it); when none does, it allows
-    every present object's actions, so that a masked policy always has one.
+    along direction bin ``a % D`` (``direction_bins`` D, default 8): bin j is
+    the sector of corridors turned from the object's minimal corridor T_min
+    by about ``j * 360 / D`` degrees counter-clockwise (at the executive's
+    5 degree step, 9 corridors a bin), and the action takes the first of
+    them, in the rotating search's order (0, +5, -5, ...), where the paper's
+    Conditions 1-3 hold. The C++ executive then runs the whole skill in one
+    step: the A* path to the start place, turning to the push heading, the
+    push, backing off. Where no corridor of the sector works, the robot
+    waits one control period. After every step, where no path can start
+    from the robot's place, it backs away first, as the executive does.
+    ``action_masks()`` is True exactly for the actions that push (sb3-contrib's
+    MaskablePPO uses it); the step uses the same examination. When no action
+    can push, the episode ends (truncated); the mask then allows every
+    present object's actions, so that a masked policy always has one.
 
     ## Observation Space
     ``observation="vector"``: ``Box(float32)`` of size 6 + 5 K + 4
@@ -132,7 +137,10 @@ class TerritoryCleaningEnv(gymnasium.Env):
 
     ## Episode Termination
     ``terminated`` when every object is out; ``truncated`` when the
-    scenario's ``time_limit`` (120 s for Kegelring) has passed. ``info`` has
+    scenario's ``time_limit`` (120 s for Kegelring) has passed, or, in macro
+    mode, when no action can push (``info["truncation"]`` says which:
+    ``"time_limit"`` or ``"nothing_pushable"``), as the executive would stop
+    as impossible. ``info`` has
     ``removed``, ``sim_time`` [s] and ``path_length`` (the robot's travel
     this episode [m]); in macro mode also ``pushes_attempted`` and
     ``pushes_succeeded`` (this episode), and ``macro_failure``

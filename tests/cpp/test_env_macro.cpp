@@ -7,8 +7,11 @@
 #include <numeric>
 #include <set>
 
+#include "terraclean/behavior/sim_link.hpp"
 #include "terraclean/env/env.hpp"
+#include "terraclean/scenario/generator.hpp"
 #include "terraclean/scenario/json.hpp"
+#include "terraclean/scenario/rng.hpp"
 
 namespace terraclean::env {
 namespace {
@@ -130,6 +133,91 @@ TEST(EnvMacro, EveryUnmaskedActionPushesAndEveryMaskedOneFailsItsConditions) {
     }
   }
   EXPECT_GT(allowed, 8u);
+}
+
+/// A random Kegelring layout: 6 to 9 cans in the 1 m ring.
+scenario::Scenario random_kegelring(std::uint64_t seed) {
+  scenario::GeneratorOptions options;
+  options.seed = seed;
+  options.objects = 6 + static_cast<int>(seed % 4);
+  options.robot_gap = 0.02;
+  return scenario::generate(options);
+}
+
+TEST(EnvMacro, ThePrimitiveMacroEpisodeIsTheExecutivesRun) {
+  // With the start as the scenario has it, the model's macro actions make
+  // the executive's pushes: the same outcome, and where cleared, the same
+  // clock to the bit.
+  EnvConfig config = macro_config();
+  config.start_heading_jitter = 0.0;
+  config.start_position_jitter = 0.0;
+  int cleared = 0;
+  for (std::uint64_t seed = 0; seed < 16; ++seed) {
+    const scenario::Scenario layout = random_kegelring(seed);
+    behavior::SimulateOptions options;
+    options.seed = seed;
+    const behavior::RunResult run = behavior::simulate(layout, options);
+    Env env({{layout}, std::nullopt}, config);
+    env.reset(seed);
+    StepResult result;
+    for (int step = 0; step < 200 && !result.terminated && !result.truncated; ++step) {
+      const auto action = env.primitive_action();
+      ASSERT_TRUE(action) << "seed " << seed << ": the model has a push until the episode ends";
+      result = env.step_macro(*action);
+      EXPECT_TRUE(result.macro_failure.empty() || result.macro_failure == "objects_moved" ||
+                  result.macro_failure == "push_failed" || result.macro_failure == "approach_timeout")
+          << "seed " << seed << ": " << result.macro_failure;
+    }
+    const bool run_cleared = run.outcome == behavior::RunOutcome::cleared;
+    EXPECT_EQ(result.terminated, run_cleared) << "seed " << seed << ": " << run.reason;
+    if (run_cleared && result.terminated) {
+      ++cleared;
+      EXPECT_EQ(result.sim_time, run.sim_time) << "seed " << seed;
+      EXPECT_EQ(result.pushes_succeeded, run.pushes_succeeded) << "seed " << seed;
+    } else if (!result.terminated) {
+      EXPECT_EQ(result.truncation, "nothing_pushable") << "seed " << seed << ": ends as soon as nothing can be pushed";
+    }
+  }
+  EXPECT_GE(cleared, 4);
+}
+
+TEST(EnvMacro, MaskedActionsNeverFailForAPlanningReason) {
+  const std::set<std::string> planning_failures{"object_absent", "no_clear_corridor", "start_outside",
+                                                "start_blocked", "no_path"};
+  std::size_t steps = 0;
+  for (std::uint64_t seed = 0; seed < 12; ++seed) {
+    Env env({{random_kegelring(seed)}, std::nullopt}, macro_config());
+    env.reset(seed);
+    scenario::Rng rng(seed);
+    StepResult result;
+    while (!result.terminated && !result.truncated) {
+      const std::vector<std::uint8_t> mask = env.action_mask();
+      std::vector<std::size_t> allowed;
+      for (std::size_t a = 0; a < mask.size(); ++a) {
+        if (mask[a]) allowed.push_back(a);
+      }
+      ASSERT_FALSE(allowed.empty());
+      const std::size_t action = allowed[rng.below(allowed.size())];
+      result = env.step_macro(action);
+      ++steps;
+      EXPECT_FALSE(planning_failures.contains(result.macro_failure))
+          << "seed " << seed << " action " << action << ": " << result.macro_failure;
+    }
+  }
+  EXPECT_GT(steps, 50u);
+}
+
+TEST(EnvMacro, NothingPushableEndsTheEpisodeAtOnce) {
+  // The paper's Example 2: no out push has a path, so the first step ends
+  // the episode instead of waiting to the time limit.
+  Env env({{scenario::load_scenario("fig10")}, std::nullopt}, macro_config());
+  env.reset(0);
+  const StepResult result = env.step_macro(0);
+  EXPECT_TRUE(result.truncated);
+  EXPECT_FALSE(result.terminated);
+  EXPECT_EQ(result.truncation, "nothing_pushable");
+  EXPECT_LT(result.sim_time, 1.0);
+  EXPECT_FALSE(env.primitive_action().has_value());
 }
 
 TEST(EnvMacro, AbsentObjectsAreMaskedAndReported) {

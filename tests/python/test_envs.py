@@ -168,8 +168,11 @@ def test_macro_info_names_why_a_macro_failed():
     blocked = int(np.flatnonzero(~mask[: 8 * 8])[0])
     _, _, _, _, info = env.step(blocked)
     assert info["macro_failure"] in ("no_clear_corridor", "start_outside", "start_blocked", "no_path")
+    before = info["sim_time"]
     _, reward, _, _, info = env.step(int(np.flatnonzero(mask)[0]))
-    assert info["macro_failure"] == "" and info["removed"] == 1 and reward > 0.5
+    assert info["macro_failure"] == "" and info["removed"] == 1
+    # +1 for the can out, less 0.1 per simulated second the push took.
+    assert reward == pytest.approx(1.0 - 0.1 * (info["sim_time"] - before), abs=1e-9)
     timing = env.unwrapped.step_timing
     assert timing["planning_seconds"] > 0 and timing["physics_seconds"] > 0
 

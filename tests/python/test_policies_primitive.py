@@ -105,3 +105,32 @@ def test_the_extended_policy_drives_the_velocity_env():
     macro = gymnasium.make("terraclean/TerritoryCleaningMacro-v0")
     with pytest.raises(ValueError, match="velocity mode"):
         terraclean.policies.ExtendedPolicy(macro)
+
+
+def test_the_macro_model_clears_what_the_executive_clears_on_50_layouts():
+    planning_reasons = {"object_absent", "no_clear_corridor", "start_outside", "start_blocked", "no_path"}
+    rng = np.random.default_rng(0)
+    for seed in range(50):
+        scenario = terraclean.generate(seed=seed, objects=6 + seed % 4, territory="circle:0.5", robot_gap=0.02)
+        run = terraclean.simulate(scenario, seed=seed)
+        env = gymnasium.make(
+            "terraclean/TerritoryCleaningMacro-v0", scenario=scenario, start_heading_jitter=0.0,
+            start_position_jitter=0.0,
+        )
+        policy = policies.PrimitivePolicy(env)
+        observation, info = env.reset(seed=seed)
+        terminated = truncated = False
+        while not (terminated or truncated):
+            observation, reward, terminated, truncated, info = env.step(policy.act(observation, info))
+            assert info["macro_failure"] not in planning_reasons, (seed, info)
+        assert terminated == (run.outcome == "cleared"), (seed, run.outcome, info)
+        if truncated:
+            assert info["truncation"] == "nothing_pushable" and info["sim_time"] < scenario.time_limit
+        # Any masked-in action pushes: a few random ones from the start.
+        observation, info = env.reset(seed=seed)
+        for _ in range(3):
+            action = rng.choice(np.flatnonzero(env.unwrapped.action_masks()))
+            observation, reward, terminated, truncated, info = env.step(action)
+            assert info["macro_failure"] not in planning_reasons, (seed, action, info)
+            if terminated or truncated:
+                break

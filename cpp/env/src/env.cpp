@@ -117,6 +117,8 @@ std::vector<float> Env::reset(std::uint64_t seed) {
   path_length_ = 0.0;
   pushes_attempted_ = 0;
   pushes_succeeded_ = 0;
+  recoveries_ = 0;
+  ++version_;
   outside_.assign(scenario_->objects.size(), false);
   for (std::size_t i = 0; i < outside_.size(); ++i) {
     outside_[i] = scenario_->territory.disc_outside(scenario_->objects[i].disc());
@@ -172,6 +174,7 @@ StepResult Env::step(double left, double right) {
 void Env::physics_step(const sim::WheelCommand& command, StepResult& result, double& outside_time) {
   const Vec2 before = simulator_->robot().pose.position;
   simulator_->step(command);
+  ++version_;
   ++result.physics_steps;
   path_length_ += (simulator_->robot().pose.position - before).norm();
   if (simulator_->robot_outside()) {
@@ -198,6 +201,7 @@ void Env::score(StepResult& result, double elapsed, double outside_time) {
   }
   result.sim_time = simulator_->time();
   result.truncated = !result.terminated && result.sim_time >= scenario_->time_limit - 1e-9;
+  result.truncation = result.truncated ? "time_limit" : "";
   result.path_length = path_length_;
   result.pushes_attempted = pushes_attempted_;
   result.pushes_succeeded = pushes_succeeded_;

@@ -39,47 +39,129 @@ std::size_t Env::action_count() const {
   return config_.action_mode == ActionMode::macro ? config_.object_slots * config_.direction_bins : 0;
 }
 
-StepResult Env::step_macro(std::size_t action) {
+void Env::require_macro(const char* what) const {
   if (config_.action_mode != ActionMode::macro) {
-    throw std::logic_error("step_macro() needs action_mode macro; this environment is in velocity mode");
+    throw std::logic_error(std::string(what) + " needs action_mode macro; this environment is in velocity mode");
   }
   if (!simulator_) {
-    throw std::logic_error("reset() must be called before step_macro()");
+    throw std::logic_error(std::string("reset() must be called before ") + what);
   }
+}
+
+planning::World Env::planning_world(std::vector<scenario::Object>& objects, scenario::Robot& robot) const {
+  robot = scenario_->robot;
+  robot.pose = simulator_->robot().pose;
+  objects = objects_now(*scenario_, *simulator_);
+  return {scenario_->territory, objects};
+}
+
+void Env::examine_all() {
+  if (macro_->examined && macro_->examined->version == version_) {
+    return;
+  }
+  Macro::Examined examined;
+  examined.version = version_;
+  examined.pushes.assign(action_count(), std::nullopt);
+  examined.failures.assign(action_count(), "object_absent");
+  std::vector<planning::CandidateSet> sets;
+  std::vector<std::size_t> actions;
+  action_sets(sets, actions);
+  if (!sets.empty()) {
+    std::vector<scenario::Object> objects;
+    scenario::Robot robot;
+    const planning::World world = planning_world(objects, robot);
+    // Condition 3 from the grid's components: the step finds the path of
+    // the push it makes.
+    auto results = macro_->planner().first_of(world, robot, sets, {.paths = false, .stop_at_first = false});
+    for (std::size_t k = 0; k < sets.size(); ++k) {
+      examined.failures[actions[k]] = results[k].push ? "" : std::string(planning::to_string(results[k].failure));
+      examined.pushes[actions[k]] = std::move(results[k].push);
+    }
+  }
+  macro_->examined = std::move(examined);
+}
+
+void Env::action_sets(std::vector<planning::CandidateSet>& sets, std::vector<std::size_t>& actions) const {
+  const std::size_t bins = macro_->bins();
+  const std::size_t observed = std::min(config_.object_slots, outside_.size());
+  for (std::size_t slot = 0; slot < observed; ++slot) {
+    if (!outside_[slot]) {
+      for (std::size_t bin = 0; bin < bins; ++bin) {
+        sets.push_back({slot, macro_->sector(bin)});
+        actions.push_back(slot * bins + bin);
+      }
+    }
+  }
+}
+
+bool Env::any_action_pushes() {
+  if (macro_->examined && macro_->examined->version == version_) {
+    const auto& pushes = macro_->examined->pushes;
+    return std::any_of(pushes.begin(), pushes.end(), [](const auto& p) { return p.has_value(); });
+  }
+  std::vector<planning::CandidateSet> sets;
+  std::vector<std::size_t> actions;
+  action_sets(sets, actions);
+  if (sets.empty()) {
+    return false;
+  }
+  std::vector<scenario::Object> objects;
+  scenario::Robot robot;
+  const planning::World world = planning_world(objects, robot);
+  const auto results = macro_->planner().first_of(world, robot, sets, {.paths = false, .stop_at_first = true});
+  return std::any_of(results.begin(), results.end(), [](const auto& r) { return r.push.has_value(); });
+}
+
+void Env::recover(StepResult& result, double& outside_time) {
+  // Where no path can start from the robot's place (after a push, at the
+  // line), it backs away first, as the executive does: up to three times
+  // an episode, half a second each.
+  constexpr double kRecoverTime = 0.5;
+  constexpr int kRecoveries = 3;
+  const double speed = config_.executive.control.back_off_speed;
+  const int steps = std::max(1, static_cast<int>(std::lround(kRecoverTime / simulator_->time_step())));
+  while (recoveries_ < kRecoveries && simulator_->time() < scenario_->time_limit - 1e-9 &&
+         !behavior::valid_start(*scenario_, behavior::SimPerception(*simulator_).observe())) {
+    ++recoveries_;
+    for (int k = 0; k < steps; ++k) {
+      physics_step({-speed, -speed}, result, outside_time);
+    }
+  }
+}
+
+StepResult Env::step_macro(std::size_t action) {
+  require_macro("step_macro()");
   if (action >= action_count()) {
     throw std::out_of_range("macro action must be in [0, " + std::to_string(action_count()) + "), got " +
                             std::to_string(action));
   }
   const std::size_t slot = action / config_.direction_bins;
-  const std::size_t bin = action % config_.direction_bins;
   StepResult result;
   const auto planning_began = Clock::now();
   std::optional<planning::Push> push;
+  const bool examined = macro_->examined && macro_->examined->version == version_;
   if (slot >= outside_.size() || outside_[slot]) {
     result.macro_failure = "object_absent";
+  } else if (examined && !macro_->examined->pushes[action]) {
+    result.macro_failure = macro_->examined->failures[action];  // as the mask said
   } else {
-    scenario::Robot robot = scenario_->robot;
-    robot.pose = simulator_->robot().pose;
-    const std::vector<scenario::Object> objects = objects_now(*scenario_, *simulator_);
-    const planning::Candidate candidate{slot, macro_->rotation(bin)};
-    auto examined = macro_->planner().examine(planning::World{scenario_->territory, objects}, robot,
-                                              std::span<const planning::Candidate>(&candidate, 1));
-    push = std::move(examined[0].push);
-    if (!push) {
-      result.macro_failure = std::string(planning::to_string(examined[0].failure));
-    }
+    // The action's push with its path: the first corridor of the sector.
+    std::vector<scenario::Object> objects;
+    scenario::Robot robot;
+    const planning::World world = planning_world(objects, robot);
+    const planning::CandidateSet set{slot, macro_->sector(action % config_.direction_bins)};
+    auto results = macro_->planner().first_of(world, robot, std::span<const planning::CandidateSet>(&set, 1));
+    push = std::move(results[0].push);
+    result.macro_failure = push ? "" : std::string(planning::to_string(results[0].failure));
   }
   result.planning_seconds = seconds_since(planning_began);
 
   const auto physics_began = Clock::now();
   double outside_time = 0.0;
   if (!push) {
-    // The robot waits one control period; where no path can start from its
-    // place, it backs away instead, as the executive does.
-    const bool can_start = behavior::valid_start(*scenario_, behavior::SimPerception(*simulator_).observe());
-    const double back = can_start ? 0.0 : -config_.executive.control.back_off_speed;
+    // The robot waits one control period.
     for (int k = 0; k < substeps_; ++k) {
-      physics_step({back, back}, result, outside_time);
+      physics_step({0.0, 0.0}, result, outside_time);
     }
   } else {
     ++pushes_attempted_;
@@ -105,50 +187,46 @@ StepResult Env::step_macro(std::size_t action) {
       view = perception.observe();
     }
   }
+  recover(result, outside_time);
   result.physics_seconds = seconds_since(physics_began);
   score(result, static_cast<double>(result.physics_steps) * simulator_->time_step(), outside_time);
+  if (!result.terminated && !result.truncated) {
+    // Nothing left that an action can push: the episode ends here, as the
+    // executive's would, rather than waiting out the time limit.
+    const auto began = Clock::now();
+    const bool any = any_action_pushes();
+    result.planning_seconds += seconds_since(began);
+    if (!any) {
+      result.truncated = true;
+      result.truncation = "nothing_pushable";
+    }
+  }
   return result;
 }
 
 std::vector<std::uint8_t> Env::action_mask() {
-  if (config_.action_mode != ActionMode::macro) {
-    throw std::logic_error("action_mask() needs action_mode macro; this environment is in velocity mode");
-  }
-  if (!simulator_) {
-    throw std::logic_error("reset() must be called before action_mask()");
-  }
+  require_macro("action_mask()");
   const std::size_t bins = config_.direction_bins;
   std::vector<std::uint8_t> mask(action_count(), 0);
-  std::vector<planning::Candidate> candidates;
-  const std::size_t observed = std::min(config_.object_slots, outside_.size());
-  for (std::size_t slot = 0; slot < observed; ++slot) {
-    if (!outside_[slot]) {
-      for (std::size_t bin = 0; bin < bins; ++bin) {
-        candidates.push_back({slot, macro_->rotation(bin)});
-      }
-    }
-  }
-  if (candidates.empty()) {
-    std::fill(mask.begin(), mask.end(), 1);  // nothing to push: every action waits alike
-    return mask;
-  }
-  scenario::Robot robot = scenario_->robot;
-  robot.pose = simulator_->robot().pose;
-  const std::vector<scenario::Object> objects = objects_now(*scenario_, *simulator_);
-  const auto results = macro_->planner().examine(planning::World{scenario_->territory, objects}, robot, candidates);
+  examine_all();
+  const Macro::Examined& examined = *macro_->examined;
   bool any = false;
-  for (std::size_t k = 0; k < candidates.size(); ++k) {
-    if (results[k].push) {
-      mask[candidates[k].object_index * bins + k % bins] = 1;
-      any = true;
-    }
+  for (std::size_t k = 0; k < mask.size(); ++k) {
+    mask[k] = examined.pushes[k] ? 1 : 0;
+    any = any || mask[k] != 0;
   }
   if (!any) {
-    // No push is possible from here: allow every present object's actions,
-    // so that a masked policy still has one to take (each waits, or backs
-    // away, for one control period).
-    for (const auto& candidate : candidates) {
-      std::fill_n(mask.begin() + static_cast<std::ptrdiff_t>(candidate.object_index * bins), bins, 1);
+    // Nothing can be pushed (the episode has ended, or ends on the next
+    // step): allow every present object's actions, so that a masked policy
+    // still has one to take.
+    const std::size_t observed = std::min(config_.object_slots, outside_.size());
+    for (std::size_t slot = 0; slot < observed; ++slot) {
+      if (!outside_[slot]) {
+        std::fill_n(mask.begin() + static_cast<std::ptrdiff_t>(slot * bins), bins, 1);
+      }
+    }
+    if (std::none_of(mask.begin(), mask.end(), [](std::uint8_t f) { return f != 0; })) {
+      std::fill(mask.begin(), mask.end(), 1);  // nothing on the territory: every action waits alike
     }
   }
   return mask;
@@ -157,17 +235,13 @@ std::vector<std::uint8_t> Env::action_mask() {
 std::optional<std::size_t> Env::primitive_action() { return primitive_action(config_.executive.planner); }
 
 std::optional<std::size_t> Env::primitive_action(const planning::PlannerConfig& search) {
-  if (config_.action_mode != ActionMode::macro) {
-    throw std::logic_error("primitive_action() needs action_mode macro; this environment is in velocity mode");
-  }
-  if (!simulator_) {
-    throw std::logic_error("reset() must be called before primitive_action()");
-  }
-  scenario::Robot robot = scenario_->robot;
-  robot.pose = simulator_->robot().pose;
-  const std::vector<scenario::Object> objects = objects_now(*scenario_, *simulator_);
-  const planning::Decision decision =
-      macro_->primitive(search).next_push(planning::World{scenario_->territory, objects}, robot);
+  require_macro("primitive_action()");
+  std::vector<scenario::Object> objects;
+  scenario::Robot robot;
+  const planning::World world = planning_world(objects, robot);
+  planning::PlannerConfig at_step = search;
+  at_step.angle_step = config_.executive.planner.angle_step;  // the sectors' rotations
+  const planning::Decision decision = macro_->primitive(at_step).next_push(world, robot);
   if (!decision.push || decision.object_index >= config_.object_slots) {
     return std::nullopt;
   }

@@ -1,12 +1,26 @@
 #pragma once
-/// Macro mode's state: the planners behind step_macro(), action_mask() and
-/// primitive_action(), and the direction bins.
+/// Macro mode's state: the direction bins as sectors of the rotating
+/// search, the planners behind step_macro(), action_mask() and
+/// primitive_action(), and the pushes last examined for the mask.
+///
+/// Direction bin j is the sector of corridor rotations nearest to
+/// j * 360 / D degrees from T_min, taken at the executive's angle step
+/// (5 degrees: 9 rotations a bin for D = 8). An action pushes its object
+/// along the first rotation of its sector that meets Conditions 1-3, in the
+/// rotating search's order (0, +step, -step, ...). So the push the paper's
+/// model chooses (the first feasible rotation of the nearest object that
+/// has one) is exactly what the action of its bin does, and a bin is masked
+/// in exactly when some rotation of its sector works.
 
+#include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <numbers>
+#include <optional>
 #include <vector>
 
 #include "terraclean/env/env.hpp"
+#include "terraclean/planning/corridor.hpp"
 #include "terraclean/planning/planner.hpp"
 
 namespace terraclean::env {
@@ -15,50 +29,52 @@ class Env::Macro {
  public:
   explicit Macro(const EnvConfig& config)
       : bins_(config.direction_bins),
-        step_(2.0 * std::numbers::pi / static_cast<double>(config.direction_bins)),
+        bin_step_(2.0 * std::numbers::pi / static_cast<double>(config.direction_bins)),
+        sectors_(config.direction_bins),
         planner_(config.executive.planner),
-        primitive_(with_step(config.executive.planner, step_)) {}
-
-  /// The corridor rotation of bin j [rad]: j steps counter-clockwise up to
-  /// half a turn, clockwise beyond, computed as the rotating search computes
-  /// its rotations (so that primitive_action() and step_macro() agree to
-  /// the bit).
-  double rotation(std::size_t bin) const {
-    if (2 * bin == bins_) {
-      return std::numbers::pi;
+        primitive_(config.executive.planner) {
+    for (const double rotation : planning::rotation_order(config.executive.planner.angle_step)) {
+      sectors_[bin(rotation)].push_back(rotation);
     }
-    return 2 * bin < bins_ ? static_cast<double>(bin) * step_ : -(static_cast<double>(bins_ - bin) * step_);
   }
 
-  /// The bin of a rotation the primitive planner chose.
+  std::size_t bins() const { return bins_; }
+  /// The rotations [rad] of bin j's sector, in the rotating search's order.
+  const std::vector<double>& sector(std::size_t bin) const { return sectors_[bin]; }
+  /// The bin whose sector holds `rotation` [rad].
   std::size_t bin(double rotation) const {
-    const long steps = std::lround(rotation / step_);
+    const long steps = std::lround(rotation / bin_step_);
     const long bins = static_cast<long>(bins_);
     return static_cast<std::size_t>(((steps % bins) + bins) % bins);
   }
 
   planning::Planner& planner() { return planner_; }
-  /// Algorithm 3 (or `search`'s algorithm and order) in steps of one bin.
+  /// Algorithm 3 (or `search`'s algorithm, order and precondition check) at
+  /// the executive's angle step.
   planning::Planner& primitive(const planning::PlannerConfig& search) {
-    const planning::PlannerConfig wanted = with_step(search, step_);
     const planning::PlannerConfig& held = primitive_.config();
-    if (wanted.algorithm != held.algorithm || wanted.order != held.order ||
-        wanted.check_preconditions != held.check_preconditions || wanted.grid_resolution != held.grid_resolution) {
-      primitive_ = planning::Planner(wanted);
+    if (search.algorithm != held.algorithm || search.order != held.order ||
+        search.check_preconditions != held.check_preconditions || search.grid_resolution != held.grid_resolution ||
+        search.angle_step != held.angle_step) {
+      primitive_ = planning::Planner(search);
     }
     return primitive_;
   }
 
- private:
-  static planning::PlannerConfig with_step(planning::PlannerConfig config, double step) {
-    config.angle_step = step;
-    return config;
-  }
+  /// The pushes examined for every action at simulator state `version`.
+  struct Examined {
+    std::uint64_t version = 0;
+    std::vector<std::optional<planning::Push>> pushes;  ///< Per action; nullopt where it would fail.
+    std::vector<std::string> failures;                  ///< Per action: why not ("" where it pushes).
+  };
+  std::optional<Examined> examined;
 
+ private:
   std::size_t bins_;
-  double step_;
-  planning::Planner planner_;    ///< Single candidates, any algorithm.
-  planning::Planner primitive_;  ///< Algorithm 3 in steps of one bin.
+  double bin_step_;
+  std::vector<std::vector<double>> sectors_;
+  planning::Planner planner_;    ///< Sectors of candidates.
+  planning::Planner primitive_;  ///< Algorithm 3 and its variants.
 };
 
 }  // namespace terraclean::env

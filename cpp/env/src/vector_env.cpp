@@ -340,6 +340,7 @@ void VectorEnv::check_outputs(const VectorOutputs& out) const {
   check_size(out.planning_seconds, n, "planning_seconds");
   check_size(out.physics_seconds, n, "physics_seconds");
   check_size(out.macro_failures, n, "macro_failures");
+  check_size(out.truncations, n, "truncations");
 }
 
 void VectorEnv::check_started(const char* what) const {
@@ -375,6 +376,7 @@ void VectorEnv::reset_one(std::size_t i, std::uint64_t seed, const VectorOutputs
   put(out.planning_seconds, i, 0.0);
   put(out.physics_seconds, i, 0.0);
   put(out.macro_failures, i, std::string());
+  put(out.truncations, i, std::string());
   put(out.path_length, i, 0.0);
   put(out.pushes_attempted, i, std::uint64_t{0});
   put(out.pushes_succeeded, i, std::uint64_t{0});
@@ -398,6 +400,7 @@ void VectorEnv::write_row(std::size_t i, const StepResult& result, const VectorO
   put(out.planning_seconds, i, result.planning_seconds);
   put(out.physics_seconds, i, result.physics_seconds);
   put(out.macro_failures, i, result.macro_failure);
+  put(out.truncations, i, result.truncation);
   put(out.path_length, i, result.path_length);
   put(out.pushes_attempted, i, static_cast<std::uint64_t>(result.pushes_attempted));
   put(out.pushes_succeeded, i, static_cast<std::uint64_t>(result.pushes_succeeded));

@@ -181,6 +181,31 @@ class Planner::Session {
     return ids;
   }
 
+  CandidateResult first_of(const CandidateSet& set, bool paths) {
+    if (set.object_index >= state_.size()) {
+      throw std::out_of_range("candidate object index " + std::to_string(set.object_index) +
+                              " is outside the world's " + std::to_string(state_.size()) + " objects");
+    }
+    CandidateResult result;
+    const std::size_t i = set.object_index;
+    if (!state_.alive(i)) {
+      return result;
+    }
+    const double minimal = minimal_corridor_heading(state_.territory(), state_.disc(i).center);
+    bool any_failure = false;
+    for (const double turn : set.rotations) {
+      FailureReason failure = FailureReason::no_clear_corridor;
+      const double rotation = std::remainder(turn, 2.0 * std::numbers::pi);
+      if (auto push = try_candidate(i, minimal, rotation, failure, paths)) {
+        result.push = std::move(push);
+        return result;
+      }
+      result.failure = any_failure ? std::max(result.failure, failure) : failure;
+      any_failure = true;
+    }
+    return result;
+  }
+
   CandidateResult examine(const Candidate& candidate) {
     if (candidate.object_index >= state_.size()) {
       throw std::out_of_range("candidate object index " + std::to_string(candidate.object_index) +
@@ -220,7 +245,10 @@ class Planner::Session {
     return std::nullopt;
   }
 
-  std::optional<Push> try_candidate(std::size_t i, double minimal, double rotation, FailureReason& failure) {
+  /// Conditions 1-3 for one candidate; without `paths`, Condition 3 is
+  /// asked of the grid's components and the push has no path.
+  std::optional<Push> try_candidate(std::size_t i, double minimal, double rotation, FailureReason& failure,
+                                    bool paths = true) {
     const Disc& disc = state_.disc(i);
     const geometry::ConvexRegion& territory = state_.territory();
     const double maneuver = state_.maneuver_radius();
@@ -248,7 +276,12 @@ class Planner::Session {
       return std::nullopt;
     }
     // Condition 3: a path to the start place.
-    auto path = state_.finder().find(state_.position(), start, state_.index());
+    std::optional<std::vector<Vec2>> path;
+    if (paths) {
+      path = state_.finder().find(state_.position(), start, state_.index());
+    } else if (state_.finder().reachable(state_.position(), start, state_.index())) {
+      path.emplace();
+    }
     if (!path) {
       failure = FailureReason::no_path;
       return std::nullopt;
@@ -315,6 +348,19 @@ std::vector<CandidateResult> Planner::examine(const World& world, const scenario
   results.reserve(candidates.size());
   for (const Candidate& candidate : candidates) {
     results.push_back(session_->examine(candidate));
+  }
+  return results;
+}
+
+std::vector<CandidateResult> Planner::first_of(const World& world, const scenario::Robot& robot,
+                                               std::span<const CandidateSet> sets, FirstOfOptions options) {
+  session_->reset(world, robot);
+  std::vector<CandidateResult> results(sets.size());
+  for (std::size_t k = 0; k < sets.size(); ++k) {
+    results[k] = session_->first_of(sets[k], options.paths);
+    if (options.stop_at_first && results[k].push) {
+      break;
+    }
   }
   return results;
 }

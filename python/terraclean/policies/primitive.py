@@ -31,10 +31,13 @@ class PrimitivePolicy:
 
     - Macro mode: the action the model would choose now: the nearest object
       with a clear corridor, a free start place and a path, its corridor
-      turned from T_min in steps of one direction bin (0, +1, -1, +2, ...).
-      When the model finds no push, T_min of the first object still on the
-      territory: a macro that fails its conditions, so the robot waits (or
-      backs away from where no path can start), as the executive would.
+      turned from T_min at the executive's angle step (0, +5, -5, ... deg),
+      as the bin whose sector holds it; that action makes exactly the
+      model's push, so the episode is the executive's run. Where the model
+      pushes nothing an action can reach, the first action the mask allows
+      (where nothing at all can be pushed, the env ends the episode); the
+      ``algorithm=2`` variant then tries T_min of the first object, and
+      waits where it fails.
     - Velocity mode: the wheel speeds of the C++ executive following the
       model (planner, path follower, positioning, push controller), ticked
       once per env step on the env's ground truth.
@@ -82,9 +85,16 @@ class PrimitivePolicy:
         core = self._env._core
         if self.action_mode == "macro":
             action = core.primitive_action(self.algorithm, self.order)
-            if action is None:
+            if action is None and self.algorithm == 2:
+                # Algorithm 2 alone knows T_min only: it tries that of the first
+                # object on the territory, and waits where it fails.
                 present = np.flatnonzero(core.present())
                 action = int(present[0]) * core.direction_bins if present.size else 0
+            elif action is None:
+                # The model pushes nothing an action can reach (its object is
+                # beyond the slots, or nothing is left to push and the env
+                # ends the episode): the first action the mask allows.
+                action = int(np.flatnonzero(core.action_mask())[0])
             return np.int64(action)
         if self._episode != self._env.episodes:
             self._controller.reset(core)

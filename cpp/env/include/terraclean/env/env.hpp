@@ -71,7 +71,11 @@ struct StepResult {
   std::vector<float> observation;
   double reward = 0.0;
   bool terminated = false;   ///< The territory is clear.
-  bool truncated = false;    ///< The scenario's time limit passed.
+  bool truncated = false;    ///< The scenario's time limit passed, or (macro mode) no action can push.
+  /// Why truncated: "time_limit", or "nothing_pushable" (macro mode: no
+  /// action's push meets Conditions 1-3, with the robot where paths can
+  /// start); "" when not truncated.
+  std::string truncation;
   std::size_t removed = 0;   ///< Objects outside the territory now.
   double sim_time = 0.0;     ///< [s].
   /// Macro mode: why the macro failed ("" when it succeeded): a condition
@@ -125,23 +129,31 @@ class Env {
   /// Macro mode: K D actions; 0 in velocity mode.
   std::size_t action_count() const;
   /// Macro mode: pushes object slot action / D along direction bin
-  /// action % D. When Conditions 1-3 hold, the robot follows the path to the
-  /// start place, turns to the push heading and pushes, and the step ends
-  /// when the push ends, fails, or the time limit passes. When they do not
-  /// hold, the robot stands still for one control period and the step
-  /// reports why in macro_failure. Throws std::out_of_range for an action
-  /// outside [0, K D), std::logic_error in velocity mode.
+  /// action % D: the first corridor of the bin's sector (the rotations
+  /// nearest j * 360 / D degrees from T_min, at the executive's angle step)
+  /// that meets Conditions 1-3, in the rotating search's order. The robot
+  /// follows the path to the start place, turns to the push heading and
+  /// pushes, and the push ends, fails, or the time limit passes. When no
+  /// corridor of the sector works, the robot stands still for one control
+  /// period and the step reports why in macro_failure. Afterwards, where no
+  /// path can start from the robot's place, it backs away (as the
+  /// executive does); and when then no action can push, the episode is
+  /// truncated with truncation "nothing_pushable". Throws std::out_of_range
+  /// for an action outside [0, K D), std::logic_error in velocity mode.
   StepResult step_macro(std::size_t action);
-  /// Macro mode: K D flags, 1 where the slot's object is on the territory
-  /// and Conditions 1-3 hold for that direction, so that step_macro() would
-  /// push.
+  /// Macro mode: K D flags, 1 exactly where step_macro() would push: the
+  /// slot's object is on the territory and a corridor of the bin's sector
+  /// meets Conditions 1-3. Kept until the next step, which uses the same
+  /// pushes. When none would push, every present object's actions (so that
+  /// a masked policy always has one; the episode has then ended).
   std::vector<std::uint8_t> action_mask();
-  /// Macro mode: the action the paper's model (Algorithm 3) would choose
-  /// now, with the rotating search in steps of one bin (0, +1, -1, +2, ...);
-  /// nullopt when no object can be pushed.
+  /// Macro mode: the action the paper's model (Algorithm 3, at the
+  /// executive's angle step) would choose now: the bin whose sector holds
+  /// its push, which that action then makes; nullopt when no object can be
+  /// pushed.
   std::optional<std::size_t> primitive_action();
-  /// The same with another algorithm, object order or precondition check
-  /// (`search`'s angle step is replaced by one bin): the model's variants.
+  /// The same with another algorithm, object order or precondition check:
+  /// the model's variants (`search`'s angle step is the executive's).
   /// Throws planning::PreconditionError as Planner::next_push does.
   std::optional<std::size_t> primitive_action(const planning::PlannerConfig& search);
 
@@ -169,6 +181,19 @@ class Env {
   /// the episode's path length.
   void physics_step(const sim::WheelCommand& command, StepResult& result, double& outside_time);
   class Macro;
+  /// Throws std::logic_error unless in macro mode and reset.
+  void require_macro(const char* what) const;
+  /// The planner's view of the simulator now.
+  planning::World planning_world(std::vector<scenario::Object>& objects, scenario::Robot& robot) const;
+  /// Every action's push at the current state (Macro::examined, without
+  /// paths), examined once per state.
+  void examine_all();
+  /// The candidate sets of the actions on present objects, and their actions.
+  void action_sets(std::vector<planning::CandidateSet>& sets, std::vector<std::size_t>& actions) const;
+  /// True if some action would push now (stops at the first).
+  bool any_action_pushes();
+  /// Backs away while no path can start from the robot's place.
+  void recover(StepResult& result, double& outside_time);
 
   ScenarioSource source_;
   EnvConfig config_;
@@ -180,6 +205,8 @@ class Env {
   double path_length_ = 0.0;
   std::size_t pushes_attempted_ = 0;
   std::size_t pushes_succeeded_ = 0;
+  int recoveries_ = 0;         // macro mode: back-aways this episode
+  std::uint64_t version_ = 0;  // changes with every reset and physics step
   std::unique_ptr<Macro> macro_;
 };
 

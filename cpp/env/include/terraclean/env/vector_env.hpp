@@ -32,13 +32,14 @@ struct VectorOutputs {
   std::span<std::uint8_t> images{};          ///< N x image_size(): Env::image(), drawn only when given.
   std::span<double> rewards{};               ///< N.
   std::span<std::uint8_t> terminated{};      ///< N: 1 when the territory is clear.
-  std::span<std::uint8_t> truncated{};       ///< N: 1 when the scenario's time limit passed.
+  std::span<std::uint8_t> truncated{};       ///< N: 1 when the scenario's time limit passed (macro mode: or nothing can be pushed).
   std::span<std::uint64_t> removed{};        ///< N: objects outside the territory.
   std::span<double> sim_time{};              ///< N [s].
   std::span<std::uint64_t> physics_steps{};  ///< N: simulator steps taken.
   std::span<double> planning_seconds{};      ///< N, macro mode [s, wall clock].
   std::span<double> physics_seconds{};       ///< N, macro mode [s, wall clock].
   std::span<std::string> macro_failures{};   ///< N, macro mode: StepResult::macro_failure.
+  std::span<std::string> truncations{};      ///< N, macro mode: StepResult::truncation.
   std::span<double> path_length{};           ///< N: StepResult::path_length [m].
   std::span<std::uint64_t> pushes_attempted{};  ///< N, macro mode: StepResult::pushes_attempted.
   std::span<std::uint64_t> pushes_succeeded{};  ///< N, macro mode: StepResult::pushes_succeeded.

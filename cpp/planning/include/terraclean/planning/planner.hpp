@@ -117,6 +117,13 @@ struct Candidate {
   double rotation = 0.0;
 };
 
+/// Candidate pushes of one object: T_min turned by each of `rotations` [rad,
+/// counter-clockwise], tried in that order.
+struct CandidateSet {
+  std::size_t object_index = 0;
+  std::span<const double> rotations;
+};
+
 /// What a candidate came to: the push when Conditions 1-3 hold, otherwise
 /// the first condition that failed (no_clear_corridor for an object already
 /// outside the territory).
@@ -171,6 +178,27 @@ class Planner {
   /// outside World::objects.
   std::vector<CandidateResult> examine(const World& world, const scenario::Robot& robot,
                                        std::span<const Candidate> candidates);
+
+  /// How first_of() works through its sets.
+  struct FirstOfOptions {
+    /// Find each push's path; without, Condition 3 is asked of the grid's
+    /// components (a path exists), and the pushes have no path.
+    bool paths = true;
+    /// Stop after the first set that has a push (the rest get no push).
+    bool stop_at_first = false;
+  };
+
+  /// For each set, the first of its candidates that meets Conditions 1-3, as
+  /// the rotating search would take it; where none does, the furthest
+  /// condition any of them reached (no_clear_corridor for an empty set or an
+  /// object already outside). One reset serves them all. Throws
+  /// std::out_of_range for an object index outside World::objects.
+  std::vector<CandidateResult> first_of(const World& world, const scenario::Robot& robot,
+                                        std::span<const CandidateSet> sets, FirstOfOptions options);
+  std::vector<CandidateResult> first_of(const World& world, const scenario::Robot& robot,
+                                        std::span<const CandidateSet> sets) {
+    return first_of(world, robot, sets, FirstOfOptions{});
+  }
 
   /// Plans the whole scenario with the kinematic push model: after each push
   /// the object is gone and the robot stands at the push's robot_final.
