@@ -10,7 +10,8 @@ scenario i of the model's training distribution (for the default gap-mix
 distribution: generator seeds from 1,000,000 on, never in the training
 pool), reset with seed i; every policy plays the same episodes. Prints, per
 policy: success rate (terminated: every object out), mean sim time over all
-episodes (a truncated one counts its time limit), mean time to clear over the
+episodes (a truncated one counts the time it ended: its time limit, or when
+nothing could be pushed any more), mean time to clear over the
 episodes that every policy cleared, mean episode reward and mean macro steps,
 then the same by minimum-gap band (fraction of 2 R_MR). One core.
 

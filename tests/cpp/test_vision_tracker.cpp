@@ -60,9 +60,10 @@ TEST(VisionTracker, KeepsIdsWhileObjectsMoveAndSwapOrder) {
 
 TEST(VisionTracker, AnObjectHiddenUnderTheRobotMovesWithItAndKeepsItsId) {
   Tracker tracker;
-  // The object just ahead of the robot's front edge (length 0.15 m).
+  const TrackerConfig config;
+  // The object's centre under the robot's body (front edge 0.075 m ahead).
   scenario::Pose robot{{0.0, 0.0}, 0.0};
-  tracker.update(frame_with({blob(0.11, 0.0), blob(-0.3, 0.3)}, robot));
+  tracker.update(frame_with({blob(0.06, 0.0), blob(-0.3, 0.3)}, robot));
   ASSERT_EQ(tracker.current().objects.size(), 2U);
   // The robot drives forward and turns; the object is no longer seen.
   for (int step = 1; step <= 20; ++step) {
@@ -73,8 +74,8 @@ TEST(VisionTracker, AnObjectHiddenUnderTheRobotMovesWithItAndKeepsItsId) {
   ASSERT_NE(hidden, nullptr) << "a hidden track is kept beyond max_unseen";
   EXPECT_TRUE(hidden->hidden);
   EXPECT_EQ(hidden->unseen, 20);
-  // Carried rigidly: 0.11 m ahead of the robot's centre along its heading.
-  const Vec2 expected = robot.position + 0.11 * geometry::unit_vector(robot.heading);
+  // Carried rigidly: 0.06 m ahead of the robot's centre along its heading.
+  const Vec2 expected = robot.position + 0.06 * geometry::unit_vector(robot.heading);
   EXPECT_NEAR((hidden->position - expected).norm(), 0.0, 1e-9);
   // It reappears where predicted: same id, visible again.
   const Detections& now = tracker.update(frame_with({blob(expected.x() + 0.01, expected.y()), blob(-0.3, 0.3)}, robot));
@@ -82,6 +83,37 @@ TEST(VisionTracker, AnObjectHiddenUnderTheRobotMovesWithItAndKeepsItsId) {
   EXPECT_FALSE(find(now, "t1")->hidden);
   EXPECT_EQ(find(now, "t1")->unseen, 0);
   EXPECT_NEAR(find(now, "t1")->position.x(), expected.x() + 0.01, 1e-12);
+  // Hidden for longer than max_hidden frames, it is dropped.
+  for (int step = 0; step <= config.max_hidden; ++step) tracker.update(frame_with({blob(-0.3, 0.3)}, robot));
+  EXPECT_EQ(find(tracker.current(), "t1"), nullptr) << "no track outlives max_hidden frames unseen";
+}
+
+TEST(VisionTracker, AMissedObjectBesideTheRobotIsNoGhost) {
+  // A can just ahead of the bumper that is no longer seen (pushed out, or
+  // merged into another blob) is not carried along in front of the robot:
+  // it is dropped after max_unseen frames, where it was.
+  Tracker tracker;
+  const TrackerConfig config;
+  scenario::Pose robot{{0.0, 0.0}, 0.0};
+  tracker.update(frame_with({blob(0.11, 0.0), blob(-0.3, 0.3)}, robot));
+  for (int step = 1; step <= config.max_unseen; ++step) {
+    robot = {{-0.01 * step, 0.0}, 0.0};  // backing off after the push
+    const Detections& now = tracker.update(frame_with({blob(-0.3, 0.3)}, robot));
+    const TrackedObject* missed = find(now, "t1");
+    ASSERT_NE(missed, nullptr) << "kept for max_unseen frames";
+    EXPECT_FALSE(missed->hidden);
+    EXPECT_EQ(missed->position, Vec2(0.11, 0.0)) << "where it was last seen, not moved with the robot";
+  }
+  robot = {{-0.01 * (config.max_unseen + 1), 0.0}, 0.0};
+  EXPECT_EQ(find(tracker.update(frame_with({blob(-0.3, 0.3)}, robot)), "t1"), nullptr);
+}
+
+TEST(VisionTracker, CountsTheFramesATrackWasSeenIn) {
+  Tracker tracker;
+  for (int frame = 1; frame <= 4; ++frame) {
+    const Detections& now = tracker.update(frame_with({blob(0.2, 0.1)}, scenario::Pose{{-0.3, 0.0}, 0.0}));
+    EXPECT_EQ(find(now, "t1")->seen, frame);
+  }
 }
 
 TEST(VisionTracker, KeepsAStalePoseAndLosesTheRobotAfterThreeFrames) {

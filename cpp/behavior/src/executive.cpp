@@ -63,6 +63,7 @@ void Executive::begin(const WorldView& view) {
   phase_ = Phase::plan;
   failures_.clear();
   recoveries_ = 0;
+  stuck_since_ = -1.0;
   last_pose_ = view.robot;
   planner_.begin_run();
 }
@@ -119,6 +120,13 @@ std::optional<control::WheelSpeeds> Executive::tick(const WorldView& view) {
                                                                          : planner_.next_push(world, robot);
       unchecked_ = false;
       if (!decision.push) {
+        if (stuck_since_ < 0.0) {
+          stuck_since_ = view.time;
+        }
+        if (view.settling && view.time - stuck_since_ < config_.settle_time) {
+          // Perception may be wrong for a few frames: look again.
+          return control::WheelSpeeds{0.0, 0.0};
+        }
         if (!valid_start(scenario_, view) && recoveries_ < 3) {
           // Planning needs the robot's circle clear; back away and try again.
           ++recoveries_;
@@ -140,6 +148,7 @@ std::optional<control::WheelSpeeds> Executive::tick(const WorldView& view) {
           return std::nullopt;
         }
       }
+      stuck_since_ = -1.0;
       skill_.start(*decision.push, view, unchecked_);
       counted_push_ = false;
       phase_ = Phase::skill;

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "terraclean/geometry/convex_region.hpp"
+#include "terraclean/geometry/sweep.hpp"
 
 namespace terraclean::behavior {
 
@@ -59,9 +60,21 @@ void PushSkill::start(const planning::Push& push, const WorldView& view, bool co
 }
 
 bool PushSkill::moved_since_start(const WorldView& view) const {
+  const double body = robot_.circumradius();
   return std::any_of(view.objects.begin(), view.objects.end(), [&](const scenario::Object& object) {
     const auto it = started_at_.find(object.id);
-    return it != started_at_.end() && (object.position - it->second).norm() > config_.moved_tolerance;
+    if (it == started_at_.end()) {
+      // Seen since the skill began (perception found it late): in the way
+      // of the path, it ends the skill too.
+      for (std::size_t k = 0; k + 1 < push_.path.size(); ++k) {
+        if (geometry::distance_to_segment(object.position, push_.path[k], push_.path[k + 1]) <
+            object.radius + body) {
+          return true;
+        }
+      }
+      return false;
+    }
+    return (object.position - it->second).norm() > config_.moved_tolerance;
   });
 }
 

@@ -4,6 +4,26 @@
 
 namespace terraclean::behavior {
 
+namespace {
+
+/// Frames a new track must be seen in before perception is sure of it.
+constexpr int kConfirmedAfter = 3;
+
+}  // namespace
+
+double can_radius(const scenario::Scenario& scenario) {
+  if (scenario.objects.empty()) {
+    return 0.0;
+  }
+  const double radius = scenario.objects.front().radius;
+  for (const scenario::Object& object : scenario.objects) {
+    if (object.shape != scenario::ObjectShape::circle || object.radius != radius) {
+      return 0.0;
+    }
+  }
+  return radius;
+}
+
 vision::DetectorConfig detector_config(const scenario::Robot& robot, double line_width, double marker_height) {
   vision::DetectorConfig config;
   config.line_width = line_width;
@@ -23,7 +43,12 @@ VisionPerception::VisionPerception(const scenario::Scenario& scenario, vision::F
                                    vision::Calibration calibration, FrameObserver observer, double marker_height)
     : scenario_(scenario),
       camera_(camera),
-      detector_(std::move(calibration), detector_config(scenario.robot, scenario.line_width, marker_height)),
+      detector_(std::move(calibration),
+                [&] {
+                  vision::DetectorConfig config = detector_config(scenario.robot, scenario.line_width, marker_height);
+                  config.can_radius = can_radius(scenario);
+                  return config;
+                }()),
       tracker_(tracker_config(scenario.robot)),
       observer_(std::move(observer)) {}
 
@@ -50,6 +75,7 @@ WorldView VisionPerception::observe() {
     object.position = tracked.position;
     object.radius = tracked.radius;
     (tracked.inside ? view.objects : view.gone).push_back(object);
+    view.settling = view.settling || (tracked.inside && (tracked.unseen > 0 || tracked.seen < kConfirmedAfter));
   }
   scenario::Robot robot = scenario_.robot;
   robot.pose = view.robot;

@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <opencv2/aruco.hpp>
 #include <opencv2/imgproc.hpp>
@@ -26,6 +27,11 @@ namespace terraclean::vision {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
+/// Larger blobs than this many cans are not split (not cans, or a pile).
+constexpr int kMostCansInABlob = 12;
+/// Rounds of k-means when a blob is split into cans.
+constexpr int kClusterRounds = 8;
 
 double milliseconds_since(Clock::time_point start) {
   return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
@@ -119,6 +125,7 @@ struct Detector::Workspace {
   cv::Mat gray;
   cv::Mat small;
   cv::Mat mask;
+  cv::Mat blob;  ///< One blob filled, when split into cans.
   std::vector<std::vector<cv::Point>> contours;
   std::vector<std::vector<cv::Point2f>> marker_corners;
   std::vector<int> marker_ids;
@@ -301,16 +308,90 @@ std::vector<ObjectBlob> Detector::find_objects(const cv::Mat& frame, const std::
     const double round_radius = std::sqrt(area / std::numbers::pi);
     const double enclosing = contour::enclosing_radius(outline);
     blob.radius = enclosing <= 1.1 * round_radius ? round_radius : enclosing;
-    if (blob.radius < config_.min_object_radius || blob.radius > config_.max_object_radius) continue;
-    if (robot && in_footprint(*robot, config_.robot_footprint, config_.robot_margin, blob.position)) continue;
-    if (territory_) {
-      const double distance = territory_->signed_distance(blob.position);
-      if (distance > config_.line_width + config_.outside_margin) continue;
-      blob.inside = distance < blob.radius;
+    std::vector<ObjectBlob> found{blob};
+    if (config_.can_radius > 0.0) {
+      // Cans that touch make one blob: as many cans as its area holds.
+      const double cans = area / (std::numbers::pi * config_.can_radius * config_.can_radius);
+      const int count = static_cast<int>(std::lround(cans));
+      if (cans >= 1.5 && count <= kMostCansInABlob) {
+        found = split_cans(pixels, count);
+      }
     }
-    objects.push_back(blob);
+    for (ObjectBlob& one : found) {
+      if (one.radius < config_.min_object_radius || one.radius > config_.max_object_radius) continue;
+      if (robot && in_footprint(*robot, config_.robot_footprint, config_.robot_margin, one.position)) continue;
+      if (territory_) {
+        const double distance = territory_->signed_distance(one.position);
+        if (distance > config_.line_width + config_.outside_margin) continue;
+        one.inside = distance < one.radius;
+      }
+      objects.push_back(one);
+    }
   }
   return objects;
+}
+
+std::vector<ObjectBlob> Detector::split_cans(const std::vector<cv::Point>& pixels, int count) {
+  Workspace& w = *workspace_;
+  // The blob's pixels, filled from its contour, on the floor.
+  const cv::Rect box = cv::boundingRect(pixels);
+  w.blob.create(box.height, box.width, CV_8U);
+  w.blob.setTo(0);
+  const std::vector<std::vector<cv::Point>> outline{pixels};
+  cv::drawContours(w.blob, outline, 0, cv::Scalar(255), cv::FILLED, cv::LINE_8, cv::noArray(), 0,
+                   -box.tl());
+  std::vector<Vec2> points;
+  for (int y = 0; y < box.height; ++y) {
+    const std::uint8_t* row = w.blob.ptr<std::uint8_t>(y);
+    for (int x = 0; x < box.width; ++x) {
+      if (row[x] != 0) {
+        points.push_back(calibration_.to_floor(
+            Vec2(x + box.x + w.search.x, y + box.y + w.search.y)));
+      }
+    }
+  }
+  // k-means from the points farthest apart (deterministic), a few rounds:
+  // for cans that touch, each cluster is one can, its mean the can's centre.
+  std::vector<Vec2> centres{points.front()};
+  while (static_cast<int>(centres.size()) < count) {
+    std::size_t farthest = 0;
+    double best = -1.0;
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      double nearest = std::numeric_limits<double>::infinity();
+      for (const Vec2& c : centres) nearest = std::min(nearest, (points[i] - c).squaredNorm());
+      if (nearest > best) {
+        best = nearest;
+        farthest = i;
+      }
+    }
+    centres.push_back(points[farthest]);
+  }
+  std::vector<Vec2> sums(centres.size());
+  std::vector<std::size_t> sizes(centres.size());
+  for (int round = 0; round < kClusterRounds; ++round) {
+    std::fill(sums.begin(), sums.end(), Vec2(0.0, 0.0));
+    std::fill(sizes.begin(), sizes.end(), 0);
+    for (const Vec2& p : points) {
+      std::size_t nearest = 0;
+      for (std::size_t c = 1; c < centres.size(); ++c) {
+        if ((p - centres[c]).squaredNorm() < (p - centres[nearest]).squaredNorm()) nearest = c;
+      }
+      sums[nearest] += p;
+      ++sizes[nearest];
+    }
+    for (std::size_t c = 0; c < centres.size(); ++c) {
+      if (sizes[c] > 0) centres[c] = sums[c] / static_cast<double>(sizes[c]);
+    }
+  }
+  std::vector<ObjectBlob> cans;
+  for (std::size_t c = 0; c < centres.size(); ++c) {
+    if (sizes[c] == 0) continue;
+    ObjectBlob can;
+    can.position = centres[c];
+    can.radius = config_.can_radius;
+    cans.push_back(can);
+  }
+  return cans;
 }
 
 }  // namespace terraclean::vision

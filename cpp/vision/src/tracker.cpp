@@ -1,6 +1,7 @@
 // The tracker: stable object ids by greedy nearest association, objects
-// hidden under the robot carried along with it, and the robot's last pose
-// kept when its marker is missed (ARCHITECTURE.md, "Detections").
+// hidden under the robot carried along with it for a while, others missed
+// kept briefly, and the robot's last pose kept when its marker is missed
+// (docs/formats.md, "Detections").
 
 #include "terraclean/vision/tracker.hpp"
 
@@ -73,37 +74,42 @@ const Detections& Tracker::update(const FrameDetections& frame) {
     tracks[t].inside = blob.inside;
     tracks[t].unseen = 0;
     tracks[t].hidden = false;
+    ++tracks[t].seen;
   }
 
-  // Unseen tracks: hidden when under or next to the robot's body, else aged
-  // and dropped after max_unseen frames.
+  // Missed tracks: hidden while the robot's body covers them (carried with
+  // it) up to max_hidden frames; else unconfirmed, kept in place up to
+  // max_unseen frames.
   std::vector<TrackedObject> kept;
   kept.reserve(tracks.size() + frame.objects.size());
   for (std::size_t t = 0; t < tracks.size(); ++t) {
     TrackedObject& track = tracks[t];
     if (!track_matched[t]) {
       ++track.unseen;
+      const bool carried_already = track.hidden;  // moved with the robot above
+      track.hidden = false;
       if (current_.robot) {
-        // Next to the robot's body in the last frame and missed now: taken
-        // to have moved with the robot since (pushed, or driven over).
         Vec2 predicted = track.position;
-        if (!track.hidden && frame.robot && previous_pose) predicted = carried(predicted, *previous_pose, *frame.robot);
+        if (!carried_already && frame.robot && previous_pose) {
+          predicted = carried(predicted, *previous_pose, *frame.robot);
+        }
         const geometry::OrientedRect body(current_.robot->pose.position, config_.robot_footprint.length,
                                           config_.robot_footprint.width, current_.robot->pose.heading);
-        track.hidden = body.distance_to(predicted) - track.radius <= config_.hidden_margin;
-        if (track.hidden) track.position = predicted;
-      } else {
-        track.hidden = false;
+        if (body.distance_to(predicted) <= config_.hidden_margin) {
+          track.hidden = true;
+          track.position = predicted;
+        }
       }
       if (current_.territory) track.inside = current_.territory->signed_distance(track.position) < track.radius;
-      if (!track.hidden && track.unseen > config_.max_unseen) continue;
+      if (track.unseen > (track.hidden ? config_.max_hidden : config_.max_unseen)) continue;
     }
     kept.push_back(std::move(track));
   }
   for (std::size_t d = 0; d < frame.objects.size(); ++d) {
     if (detection_matched[d]) continue;
     const ObjectBlob& blob = frame.objects[d];
-    kept.push_back(TrackedObject{"t" + std::to_string(next_id_++), blob.position, blob.radius, blob.inside, 0, false});
+    kept.push_back(
+        TrackedObject{"t" + std::to_string(next_id_++), blob.position, blob.radius, blob.inside, 0, false, 1});
   }
   tracks = std::move(kept);
   return current_;

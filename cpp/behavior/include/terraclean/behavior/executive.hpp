@@ -6,7 +6,8 @@
 /// moved or a push failed. It sees the world only through Perception and moves the robot only
 /// through RobotDriver, so the same loop runs in simulation and on hardware.
 /// While the view says the robot is lost, it stands still, and plans afresh
-/// once the robot is found.
+/// once the robot is found; while perception is settling, "nothing can be
+/// pushed" waits for it (up to settle_time) before it is final.
 
 #include <cstddef>
 #include <functional>
@@ -48,6 +49,10 @@ struct ExecutiveConfig {
   /// At most this many in a run (0: never, the paper's behaviour: stop as
   /// impossible).
   std::size_t contact_pushes = 0;
+  /// Where the planner finds no push while perception is settling (a young
+  /// or missed track, WorldView::settling), stand still and plan again, up
+  /// to this long, before the run is impossible [s].
+  double settle_time = 1.0;
 
   /// The push skill's settings from these.
   PushSkillConfig skill() const { return {control, moved_tolerance, path_time_limit, relocate_tolerance}; }
@@ -103,6 +108,7 @@ class Executive {
   int recoveries_ = 0;
   bool counted_push_ = false;
   bool unchecked_ = false;  // the current skill is a contact push
+  double stuck_since_ = -1.0;  // when the planner last began to find no push [s]; < 0 while it finds one
   scenario::Pose last_pose_;
 };
 

@@ -16,6 +16,10 @@ struct WorldView {
   std::vector<scenario::Object> gone;    ///< Objects already out, where they are now.
   double outside_for = 0.0;              ///< How long the robot's body has been fully outside, at a stretch [s].
   bool robot_lost = false;               ///< The robot's pose is not known (no marker for several frames, or no camera): stop.
+  /// Perception is not yet sure of what it shows: some object was first
+  /// seen only a few frames ago, or was missed in the last frames. A
+  /// decision that nothing can be pushed is then not final.
+  bool settling = false;
 };
 
 class Perception {

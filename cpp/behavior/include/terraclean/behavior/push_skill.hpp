@@ -27,7 +27,7 @@ using geometry::Vec2;
 enum class SkillStatus {
   running,
   succeeded,       ///< The object is off the territory; a relocated one on it, within relocate_tolerance of its target.
-  objects_moved,   ///< Before the push began, an object moved more than moved_tolerance.
+  objects_moved,   ///< Before the push began, an object moved more than moved_tolerance, or a new one appeared in the path's way.
   approach_timeout,///< The start place and heading were not reached within time_limit.
   push_failed,     ///< The push ended (or took longer than time_limit) with the object still on the territory (a relocated one: off its target, or off the territory).
 };

@@ -21,6 +21,9 @@ namespace terraclean::behavior {
 /// floor [m].
 vision::DetectorConfig detector_config(const scenario::Robot& robot, double line_width = 0.05,
                                        double marker_height = 0.0);
+/// The radius of `scenario`'s cans when every object is a circle of one
+/// radius (the detector then splits blobs of touching cans), else 0 [m].
+double can_radius(const scenario::Scenario& scenario);
 /// The tracker's settings for `robot`.
 vision::TrackerConfig tracker_config(const scenario::Robot& robot);
 
@@ -38,7 +41,8 @@ class VisionPerception final : public Perception {
 
   /// Takes the next frame. Objects still on the territory are `objects`
   /// (circles of their detected circumscribed radius), those fully outside
-  /// are `gone`. Until the marker is first seen, after more than 3 frames
+  /// are `gone`; `settling` while a track on the territory is younger than
+  /// 3 frames or was missed in the last one. Until the marker is first seen, after more than 3 frames
   /// without it, or once the camera is lost, `robot_lost` is set and `robot`
   /// is the last pose known (the scenario's at first).
   WorldView observe() override;

@@ -30,6 +30,11 @@ struct DetectorConfig {
   double object_chroma = 0.3;             ///< A pixel is object colour when max(B,G,R) - min(B,G,R) exceeds this fraction of the local floor brightness (and three times the frame's median chroma, the noise).
   double marker_search_radius = 0.1;      ///< The marker window reaches this far beyond the marker's last position [m].
   double full_frame_scale = 0.5;          ///< Scale of the whole-frame marker search, when the window misses (1: full resolution).
+  /// The radius of the scene's cans, when every object is one (0: not
+  /// known). A blob of k such cans' area, for k >= 2 (cans pushed together,
+  /// or resting against each other), is then reported as k cans of this
+  /// radius, at the centres of the blob's k-means clusters [m].
+  double can_radius = 0.0;
 };
 
 /// One object blob.
@@ -84,6 +89,9 @@ class Detector {
   void find_territory(const cv::Mat& frame);
   std::optional<std::array<Vec2, 4>> find_marker(const cv::Mat& frame);
   std::vector<ObjectBlob> find_objects(const cv::Mat& frame, const std::optional<scenario::Pose>& robot);
+  /// The cans of a blob of about `count` cans' area (contour `pixels` in the
+  /// search window), as blobs of the can radius.
+  std::vector<ObjectBlob> split_cans(const std::vector<cv::Point>& pixels, int count);
 
   Calibration calibration_;
   DetectorConfig config_;

@@ -1,6 +1,6 @@
 #pragma once
 /// Gives objects stable ids across frames, and keeps the robot's last pose
-/// when its marker is not seen (ARCHITECTURE.md, "Detections").
+/// when its marker is not seen (docs/formats.md, "Detections").
 
 #include <optional>
 #include <string>
@@ -10,12 +10,22 @@
 
 namespace terraclean::vision {
 
+/// How long a track lives without being seen. A track the robot's body
+/// covers (its centre within the footprint grown by hidden_margin) is
+/// hidden: it moves with the robot, since the robot is all that can have
+/// moved it, for up to max_hidden frames. Any other track missed in a frame
+/// is unconfirmed: kept where it was for up to max_unseen frames (a blob
+/// lost to noise), then dropped. So nothing not seen outlives max_hidden
+/// frames (at the camera's 30 to 60 frames a second, 1 to 2 s) as an
+/// obstacle, and a can that left the view, or merged with another, is gone
+/// after max_unseen frames.
 struct TrackerConfig {
   double gate = 0.05;               ///< Largest move between frames still associated [m].
-  int max_unseen = 10;              ///< Frames a track not under the robot survives unseen; hidden tracks stay while hidden.
+  int max_unseen = 4;               ///< Frames an unconfirmed track survives unseen.
+  int max_hidden = 60;              ///< Frames a track hidden under the robot survives unseen.
   int robot_lost_after = 3;         ///< After this many frames in a row without a marker the robot counts as lost.
   scenario::Footprint robot_footprint;
-  double hidden_margin = 0.03;      ///< A track this close to the robot's body when lost counts as hidden under it [m].
+  double hidden_margin = 0.01;      ///< A missed track whose centre is within the body grown by this is hidden under it [m].
 };
 
 struct TrackedObject {
@@ -25,6 +35,7 @@ struct TrackedObject {
   bool inside = true;        ///< False once fully outside.
   int unseen = 0;            ///< Frames since last seen (0: seen in this frame).
   bool hidden = false;       ///< Not seen, and predicted to move with the robot.
+  int seen = 0;              ///< Frames it was seen in.
 };
 
 struct TrackedRobot {
