@@ -7,6 +7,7 @@
 #include <optional>
 #include <string>
 
+#include "terraclean/behavior/policy.hpp"
 #include "terraclean/behavior/run_json.hpp"
 #include "terraclean/behavior/sim_camera.hpp"
 #include "terraclean/behavior/sim_link.hpp"
@@ -78,6 +79,50 @@ TEST(VisionPerception, KegelringIsClearedFromPixelsTheSameWayTwice) {
   RunResult a = first;
   a.wall_time = second.wall_time = 0.0;
   EXPECT_EQ(dump_run(a), dump_run(second));
+}
+
+TEST(VisionPerception, TheExtendedPolicyClearsThePapersExampleTwoFromPixels) {
+  // A ring of ten cans: group pushes carry them out in threes and fours,
+  // cans pushed together leave the ring touching, and the detector must
+  // still tell them apart; no ghost may block the robot.
+  const scenario::Scenario ring = scenario::load_scenario("fig10");
+  SimulateOptions options;
+  options.perception = PerceptionKind::vision;
+  options.executive = policy_config("extended");
+  options.policy = "extended";
+  const RunResult run = simulate(ring, options);
+  ASSERT_EQ(run.outcome, RunOutcome::cleared) << run.reason << "\n" << summarize(run);
+  EXPECT_EQ(run.pushes_unchecked, 0u);
+}
+
+TEST(VisionPerception, TouchingCansAreSeenAsTwo) {
+  // A can touching the Kegelring's first can on its inner side: the second
+  // can (another colour), or a ninth one (the palette's eight colours
+  // round, the same colour).
+  for (const bool same_colour : {false, true}) {
+    scenario::Scenario scene = scenario::load_scenario("kegelring");
+    const scenario::Object& first = scene.objects[0];
+    const Vec2 inward = -first.position.normalized();
+    scenario::Object partner = same_colour ? first : scene.objects[1];
+    partner.id = same_colour ? "can9" : partner.id;
+    partner.position = first.position + inward * (first.radius + partner.radius + 0.001);
+    if (same_colour) {
+      scene.objects.push_back(partner);
+    } else {
+      scene.objects[1] = partner;
+    }
+    sim::Simulator simulator(scene);
+    const vision::PinholeCamera camera = framing_camera(scene);
+    SimCamera frames(simulator, camera);
+    VisionPerception perception(scene, frames, vision::Calibration::of(camera));
+    const WorldView view = perception.observe();
+    ASSERT_EQ(view.objects.size(), scene.objects.size()) << (same_colour ? "same colour" : "two colours");
+    for (const Vec2& truth : {first.position, partner.position}) {
+      double nearest = 1.0;
+      for (const auto& seen : view.objects) nearest = std::min(nearest, (seen.position - truth).norm());
+      EXPECT_LT(nearest, 0.005) << (same_colour ? "same colour" : "two colours");
+    }
+  }
 }
 
 }  // namespace
