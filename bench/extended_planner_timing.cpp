@@ -6,7 +6,10 @@
 //  - a layout that no push or relocation can clear (the robot boxed in a
 //    ring with no room), to the "impossible" answer;
 //  - a 1000-object field (a 22 m square), with both Algorithm 3 and the
-//    extended planner.
+//    extended planner;
+//  - per decision of the "ordered" policy's planner (the extended one with
+//    a look-ahead of three pushes), on Kegelring-like clutter (6-9 cans in a
+//    1 m ring) and on the same hard layouts.
 //
 //   build/.../bench/bench_extended_planner_timing [--layouts N]
 //
@@ -178,6 +181,37 @@ int main(int argc, char** argv) {
               percentile(decisions, 0.5), percentile(decisions, 0.9), percentile(decisions, 1.0), decisions.size());
   std::printf("  whole plan: median %.1f ms, longest %.1f ms\n", percentile(plans, 0.5), percentile(plans, 1.0));
 
+  {
+    // The ordered policy's planner (behavior/policy.hpp): the extended one
+    // with a look-ahead of three pushes.
+    planning::PlannerConfig ordered = extended;
+    ordered.extended.lookahead = 3;
+    std::vector<double> clutter;
+    for (int k = 0; k < 10 * layouts; ++k) {
+      scenario::GeneratorOptions options;
+      options.seed = 91000 + static_cast<std::uint64_t>(k);
+      options.objects = 6 + static_cast<std::size_t>(k % 4);
+      options.territory_size = 0.5;
+      options.robot_gap = 0.02;
+      planning::Planner planner(ordered);
+      const std::vector<double> times = decision_times(scenario::generate(options), planner);
+      clutter.insert(clutter.end(), times.begin(), times.end());
+    }
+    std::vector<double> hard;
+    for (const scenario::GeneratorOptions& family : hard_families()) {
+      for (int k = 0; k < layouts; ++k) {
+        scenario::GeneratorOptions options = family;
+        options.seed = 90000 + static_cast<std::uint64_t>(k);
+        planning::Planner planner(ordered);
+        const std::vector<double> times = decision_times(scenario::generate(options), planner);
+        hard.insert(hard.end(), times.begin(), times.end());
+      }
+    }
+    std::printf("ordered (look-ahead 3), Kegelring clutter: decision median %.2f ms, p90 %.2f ms, longest %.2f ms over %zu\n",
+                percentile(clutter, 0.5), percentile(clutter, 0.9), percentile(clutter, 1.0), clutter.size());
+    std::printf("ordered (look-ahead 3), 20-object hard: decision median %.2f ms, p90 %.2f ms, longest %.2f ms over %zu\n",
+                percentile(hard, 0.5), percentile(hard, 0.9), percentile(hard, 1.0), hard.size());
+  }
   {
     const scenario::Scenario boxed = boxed_in();
     planning::Planner planner(extended);

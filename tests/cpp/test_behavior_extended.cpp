@@ -153,11 +153,14 @@ TEST(ExtendedExecutive, TheSameRunEveryTime) {
 }
 
 TEST(Policies, EveryNameGivesItsBehaviour) {
-  EXPECT_EQ(policy_names(), (std::vector<std::string>{"primitive", "extended", "cost", "minimal", "naive"}));
+  EXPECT_EQ(policy_names(), (std::vector<std::string>{"primitive", "extended", "ordered", "cost", "minimal", "naive"}));
   EXPECT_EQ(policy_config("primitive").planner.algorithm, planning::Algorithm::primitive);
   EXPECT_EQ(policy_config("primitive").contact_pushes, 0u);
   EXPECT_EQ(policy_config("extended").planner.algorithm, planning::Algorithm::extended);
   EXPECT_GT(policy_config("extended").contact_pushes, 0u);
+  EXPECT_EQ(policy_config("extended").planner.extended.lookahead, 1u);
+  EXPECT_EQ(policy_config("ordered").planner.algorithm, planning::Algorithm::extended);
+  EXPECT_GT(policy_config("ordered").planner.extended.lookahead, 1u);
   EXPECT_EQ(policy_config("cost").planner.order, planning::ObjectOrder::cost);
   EXPECT_EQ(policy_config("minimal").planner.algorithm, planning::Algorithm::minimal);
   EXPECT_FALSE(policy_config("minimal").planner.check_preconditions);
@@ -166,7 +169,7 @@ TEST(Policies, EveryNameGivesItsBehaviour) {
     policy_config("greedy");
     FAIL() << "expected std::invalid_argument";
   } catch (const std::invalid_argument& error) {
-    EXPECT_STREQ(error.what(), "unknown policy \"greedy\"; known: primitive, extended, cost, minimal, naive");
+    EXPECT_STREQ(error.what(), "unknown policy \"greedy\"; known: primitive, extended, ordered, cost, minimal, naive");
   }
 }
 

@@ -204,6 +204,58 @@ TEST(ExtendedPlanner, ACutSearchSaysWhichBoundRanOut) {
   }
 }
 
+/// The ordered policy's planner: the extended one with a look-ahead.
+PlannerConfig ordered(std::size_t lookahead = 3) {
+  PlannerConfig config = extended();
+  config.extended.lookahead = lookahead;
+  return config;
+}
+
+TEST(ExtendedPlanner, ALookAheadPlanPassesTheCheckerWhereverAlgorithmThreeClears) {
+  for (std::uint64_t seed = 1; seed <= 40; ++seed) {
+    scenario::GeneratorOptions options;
+    options.seed = 300 + seed;
+    options.objects = 6 + static_cast<int>(seed % 4);
+    options.robot_gap = 0.02;
+    const scenario::Scenario layout = scenario::generate(options);
+    const Plan paper = test::checked_plan(layout);
+    const Plan plan = test::checked_plan(layout, ordered());
+    if (paper.outcome == Outcome::cleared) {
+      EXPECT_EQ(plan.outcome, Outcome::cleared) << layout.name;
+    }
+  }
+}
+
+TEST(ExtendedPlanner, ALookAheadCanChooseAnotherOrder) {
+  // Looking three pushes ahead changes at least some first choices.
+  std::size_t differing = 0;
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    scenario::GeneratorOptions options;
+    options.seed = 400 + seed;
+    options.objects = 8;
+    options.robot_gap = 0.02;
+    const scenario::Scenario layout = scenario::generate(options);
+    const Plan near = test::checked_plan(layout, ordered(1));
+    const Plan ahead = test::checked_plan(layout, ordered(3));
+    ASSERT_FALSE(near.pushes.empty());
+    ASSERT_FALSE(ahead.pushes.empty());
+    differing += comparable(near) != comparable(ahead) ? 1 : 0;
+  }
+  EXPECT_GT(differing, 0u);
+}
+
+TEST(ExtendedPlanner, TheSameLookAheadPlanEveryTime) {
+  scenario::GeneratorOptions options;
+  options.seed = 77;
+  options.objects = 9;
+  const scenario::Scenario layout = scenario::generate(options);
+  Planner first(ordered());
+  Planner second(ordered());
+  const Plan a = first.plan_all(layout);
+  EXPECT_EQ(comparable(a), comparable(second.plan_all(layout)));
+  EXPECT_EQ(comparable(a), comparable(first.plan_all(layout)));
+}
+
 TEST(ExtendedPlanner, AlgorithmThreeIsUntouched) {
   // The extension lives beside the paper's algorithm: Algorithm 3 plans out
   // pushes only, with no search statistics.

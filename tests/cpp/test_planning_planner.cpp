@@ -310,6 +310,8 @@ TEST(Planner, ExtendedSettingsOutOfRangeAreRejectedByName) {
   EXPECT_EQ(message([](ExtendedConfig& c) { c.carried_credit = -1.0; }), "extended.carried_credit must be >= 0, got -1");
   EXPECT_EQ(message([](ExtendedConfig& c) { c.compared_objects = 0; }), "extended.compared_objects must be > 0, got 0");
   EXPECT_EQ(message([](ExtendedConfig& c) { c.max_nodes = 0; }), "extended.max_nodes must be > 0, got 0");
+  EXPECT_EQ(message([](ExtendedConfig& c) { c.lookahead = 0; }), "extended.lookahead must be > 0, got 0");
+  EXPECT_EQ(message([](ExtendedConfig& c) { c.lookahead_beam = 0; }), "extended.lookahead_beam must be > 0, got 0");
   EXPECT_EQ(message([](ExtendedConfig& c) { c.relocation_distances = {2.0, 1.0}; }),
             "extended.relocation_distances must be increasing multiples of R_MR > 0, got 1 after 2");
   EXPECT_EQ(message([](ExtendedConfig& c) { c.relocation_distances.clear(); }),

@@ -36,7 +36,7 @@ def test_same_seed_same_run():
 
 def test_bad_arguments_are_named():
     scenario = terraclean.Scenario.load("fig7")
-    with pytest.raises(ValueError, match='unknown policy "random"; known: primitive, extended, cost, minimal, naive'):
+    with pytest.raises(ValueError, match='unknown policy "random"; known: primitive, extended, ordered, cost, minimal, naive'):
         terraclean.simulate(scenario, policy="random")
     with pytest.raises(ValueError, match="apply to policy='extended' only"):
         terraclean.simulate(scenario, policy="primitive", contact_pushes=0)

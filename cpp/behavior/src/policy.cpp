@@ -9,11 +9,13 @@ namespace {
 /// Contact pushes the extended policy may make in a run: enough to break up
 /// a few locked clusters or rings, not enough to turn it into naive.
 constexpr std::size_t kExtendedContactPushes = 12;
+/// Pushes the ordered policy looks ahead on the kinematic model.
+constexpr std::size_t kOrderedLookahead = 3;
 
 }  // namespace
 
 const std::vector<std::string>& policy_names() {
-  static const std::vector<std::string> names{"primitive", "extended", "cost", "minimal", "naive"};
+  static const std::vector<std::string> names{"primitive", "extended", "ordered", "cost", "minimal", "naive"};
   return names;
 }
 
@@ -25,6 +27,10 @@ ExecutiveConfig policy_config(std::string_view name, ExecutiveConfig base) {
     planner.order = planning::ObjectOrder::nearest;
   } else if (name == "extended") {
     planner.algorithm = planning::Algorithm::extended;
+    base.contact_pushes = kExtendedContactPushes;
+  } else if (name == "ordered") {
+    planner.algorithm = planning::Algorithm::extended;
+    planner.extended.lookahead = kOrderedLookahead;
     base.contact_pushes = kExtendedContactPushes;
   } else if (name == "cost") {
     planner.algorithm = planning::Algorithm::primitive;

@@ -68,8 +68,11 @@ std::size_t ExtendedPlanner::choose(PlanningState& state, std::vector<OutCandida
   std::stable_sort(estimates.begin(), estimates.end(),
                    [](const Estimate& a, const Estimate& b) { return a.lower < b.lower; });
   std::size_t best = candidates.size();
-  const auto beaten = [&](double time) { return best != candidates.size() && time >= best_time; };
+  const auto beaten = [&](double time) {
+    return config_.lookahead == 1 && best != candidates.size() && time >= best_time;
+  };
   const std::size_t searches_before = state.finder().searches();
+  std::vector<std::pair<double, std::size_t>> ranked;  // look-ahead: the best few, by their own time
   for (const Estimate& estimate : estimates) {
     if (beaten(estimate.lower)) {
       break;
@@ -97,10 +100,87 @@ std::size_t ExtendedPlanner::choose(PlanningState& state, std::vector<OutCandida
     }
     const double time = drive_time(model, state.heading(), *path, candidate.push.direction) + rest;
     candidate.push.path = std::move(*path);
+    if (config_.lookahead > 1) {
+      // Look ahead from the best few instead of bounding by the hop.
+      ranked.emplace_back(time - hop_time(state, candidate.push.robot_final, near, candidate), estimate.index);
+      if (ranked.size() == config_.lookahead_beam) break;
+      continue;
+    }
     if (!beaten(time)) {
       best = estimate.index;
       best_time = time;
     }
+  }
+  for (const auto& [time, index] : ranked) {
+    // Carry the push out on the kinematic model, then the best continuation.
+    const OutCandidate& candidate = candidates[index];
+    const Vec2 position = state.position();
+    const double heading = state.heading();
+    state.hide(candidate.object);
+    for (const std::size_t j : candidate.carried) state.hide(j);
+    state.set_robot(candidate.push.robot_final, candidate.push.direction);
+    const double value = time + continuation(state, config_.lookahead - 1);
+    for (const std::size_t j : candidate.carried) state.unhide(j);
+    state.unhide(candidate.object);
+    state.set_robot(position, heading);
+    if (best == candidates.size() || value < best_time) {
+      best = index;
+      best_time = value;
+    }
+  }
+  return best;
+}
+
+std::vector<std::pair<double, OutCandidate>> ExtendedPlanner::quick_pushes(PlanningState& state) {
+  const PushTimeModel& model = config_.time;
+  constexpr double kBlockedDetour = 1.5;  // a blocked straight line, driven round
+  std::vector<std::pair<double, OutCandidate>> found;
+  const std::vector<std::size_t> order = state.by_distance();
+  const std::size_t count = std::min(order.size(), std::max<std::size_t>(1, config_.compared_objects));
+  for (std::size_t k = 0; k < count; ++k) {
+    const std::size_t i = order[k];
+    const double minimal = minimal_corridor_heading(state.territory(), state.disc(i).center);
+    for (const double rotation : rotations_) {
+      OutCandidate candidate = examine_push(state, i, minimal, rotation, config_.group_pushes);
+      if (!candidate.feasible) continue;
+      double drive = straight_drive_time(model, state.heading(), state.position(), candidate.push.start,
+                                         candidate.push.direction);
+      if (!state.finder().segment_clear(state.position(), candidate.push.start, state.index())) {
+        drive *= kBlockedDetour;
+      }
+      const double time = drive + push_time(model, candidate.push, state.disc(i).radius, state.pusher().nose) -
+                          config_.carried_credit * static_cast<double>(candidate.carried.size());
+      found.emplace_back(time, std::move(candidate));
+    }
+  }
+  std::stable_sort(found.begin(), found.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  return found;
+}
+
+double ExtendedPlanner::continuation(PlanningState& state, std::size_t depth) {
+  if (depth == 0 || state.alive_count() == 0) {
+    return 0.0;
+  }
+  std::vector<std::pair<double, OutCandidate>> pushes = quick_pushes(state);
+  if (pushes.empty()) {
+    return 2.0 * config_.carried_credit * static_cast<double>(state.alive_count());  // stuck there
+  }
+  if (depth == 1) {
+    return pushes.front().first;
+  }
+  double best = std::numeric_limits<double>::infinity();
+  const std::size_t beam = std::min(pushes.size(), config_.lookahead_beam);
+  const Vec2 position = state.position();
+  const double heading = state.heading();
+  for (std::size_t k = 0; k < beam; ++k) {
+    const OutCandidate& candidate = pushes[k].second;
+    state.hide(candidate.object);
+    for (const std::size_t j : candidate.carried) state.hide(j);
+    state.set_robot(candidate.push.robot_final, candidate.push.direction);
+    best = std::min(best, pushes[k].first + continuation(state, depth - 1));
+    for (const std::size_t j : candidate.carried) state.unhide(j);
+    state.unhide(candidate.object);
+    state.set_robot(position, heading);
   }
   return best;
 }

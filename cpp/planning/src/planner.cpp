@@ -9,6 +9,7 @@
 #include "terraclean/planning/extended_planner.hpp"
 #include "terraclean/planning/kinematic_push.hpp"
 #include "terraclean/planning/planning_state.hpp"
+#include "terraclean/planning/push_conditions.hpp"
 
 namespace terraclean::planning {
 
@@ -50,6 +51,8 @@ void check_extended(const ExtendedConfig& config) {
   }
   require(config.compared_objects > 0, "compared_objects must be > 0, got 0");
   require(config.path_searches > 0, "path_searches must be > 0, got 0");
+  require(config.lookahead > 0, "lookahead must be > 0, got 0");
+  require(config.lookahead_beam > 0, "lookahead_beam must be > 0, got 0");
   require(config.max_depth > 0, "max_depth must be > 0, got 0");
   require(config.max_nodes > 0, "max_nodes must be > 0, got 0");
   require(config.relocation_headings > 0, "relocation_headings must be > 0, got 0");
@@ -186,6 +189,10 @@ class Planner::Session {
       throw std::out_of_range("candidate object index " + std::to_string(set.object_index) +
                               " is outside the world's " + std::to_string(state_.size()) + " objects");
     }
+    if (set.kind == CandidateKind::relocate && !(set.distance > 0.0 && std::isfinite(set.distance))) {
+      throw std::invalid_argument("a relocation's distance must be a finite number of metres > 0, got " +
+                                  describe_number(set.distance));
+    }
     CandidateResult result;
     const std::size_t i = set.object_index;
     if (!state_.alive(i)) {
@@ -196,7 +203,19 @@ class Planner::Session {
     for (const double turn : set.rotations) {
       FailureReason failure = FailureReason::no_clear_corridor;
       const double rotation = std::remainder(turn, 2.0 * std::numbers::pi);
-      if (auto push = try_candidate(i, minimal, rotation, failure, paths)) {
+      std::optional<Push> push;
+      switch (set.kind) {
+        case CandidateKind::paper_out:
+          push = try_candidate(i, minimal, rotation, failure, paths);
+          break;
+        case CandidateKind::out:
+          push = try_extended_out(i, minimal, rotation, failure, paths);
+          break;
+        case CandidateKind::relocate:
+          push = try_relocation(i, minimal, rotation, set.distance, failure, paths);
+          break;
+      }
+      if (push) {
         result.push = std::move(push);
         return result;
       }
@@ -296,6 +315,53 @@ class Planner::Session {
     push.path = std::move(*path);
     push.object_final = pushed->object_final;
     push.robot_final = pushed->robot_final;
+    return push;
+  }
+
+  /// Condition 3 for a push whose Conditions 1 and 2 hold: its path (or,
+  /// without `paths`, that the grid's components connect it). False, with
+  /// `failure` no_path, where the robot cannot reach the start place.
+  bool reach(Push& push, FailureReason& failure, bool paths) {
+    if (paths) {
+      if (auto path = state_.finder().find(state_.position(), push.start, state_.index())) {
+        push.path = std::move(*path);
+        return true;
+      }
+    } else if (state_.finder().reachable(state_.position(), push.start, state_.index())) {
+      return true;
+    }
+    failure = FailureReason::no_path;
+    return false;
+  }
+
+  /// An out or group push under the extended planner's conditions
+  /// (push_conditions.hpp), then Condition 3.
+  std::optional<Push> try_extended_out(std::size_t i, double minimal, double rotation, FailureReason& failure,
+                                       bool paths) {
+    OutCandidate candidate = examine_push(state_, i, minimal, rotation, config_.extended.group_pushes);
+    if (!candidate.feasible) {
+      failure = candidate.failure;
+      return std::nullopt;
+    }
+    if (!reach(candidate.push, failure, paths)) {
+      return std::nullopt;
+    }
+    return std::move(candidate.push);
+  }
+
+  /// A relocation by `distance` [m] under the extended planner's
+  /// conditions, then Condition 3.
+  std::optional<Push> try_relocation(std::size_t i, double minimal, double rotation, double distance,
+                                     FailureReason& failure, bool paths) {
+    bool farther_fails = false;
+    std::optional<Push> push = examine_relocation(state_, i, minimal, rotation, distance, farther_fails);
+    if (!push) {
+      failure = FailureReason::no_clear_corridor;
+      return std::nullopt;
+    }
+    if (!reach(*push, failure, paths)) {
+      return std::nullopt;
+    }
     return push;
   }
 

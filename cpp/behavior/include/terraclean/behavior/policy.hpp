@@ -8,6 +8,9 @@
 ///    by estimated time (docs/planning.md, "Beyond the paper"); where no
 ///    push meets the conditions at all (a locked cluster or ring), up to 12
 ///    contact pushes in a run (ExecutiveConfig::contact_pushes);
+///  - "ordered": a search baseline for speed: the extended policy with its
+///    pushes chosen by a look-ahead of three pushes on the kinematic model
+///    (ExtendedConfig::lookahead) instead of one;
 ///  - "cost": Algorithm 3 taking the object of least path plus push length;
 ///  - "minimal": Algorithm 2's search alone (T_min only), on any layout;
 ///  - "naive": the NaiveNearest baseline, T_min of the nearest object with

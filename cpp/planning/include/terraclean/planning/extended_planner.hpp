@@ -18,6 +18,7 @@
 
 #include <cstddef>
 #include <map>
+#include <utility>
 #include <string>
 #include <vector>
 
@@ -49,6 +50,12 @@ class ExtendedPlanner {
   double hop_time(PlanningState& state, const Vec2& from, const std::vector<std::size_t>& near,
                   const OutCandidate& candidate) const;
   bool may_relocate(PlanningState& state, std::size_t object) const;
+  /// The least estimated time of the next `depth` pushes from `state` on the
+  /// kinematic model (look-ahead) [s].
+  double continuation(PlanningState& state, std::size_t depth);
+  /// The feasible pushes of the nearest objects with their straight-line
+  /// estimates [s], best first.
+  std::vector<std::pair<double, OutCandidate>> quick_pushes(PlanningState& state);
 
   ExtendedConfig config_;
   std::vector<double> rotations_;

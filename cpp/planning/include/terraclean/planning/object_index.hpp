@@ -32,6 +32,8 @@ class ObjectIndex {
   const Disc& disc(std::size_t index) const { return discs_[index]; }
   bool alive(std::size_t index) const { return alive_[index] != 0; }
   void remove(std::size_t index) { alive_[index] = 0; }
+  /// Undoes remove().
+  void restore(std::size_t index) { alive_[index] = 1; }
   /// Moves disc `index` to `center` [m]. Moved discs leave their buckets for
   /// a short list that every query also looks at, so moving is O(1) and
   /// meant for a few discs (relocated objects), not for all of them.

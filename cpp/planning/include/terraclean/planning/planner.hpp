@@ -45,6 +45,14 @@ struct ExtendedConfig {
   /// Grid searches (A*) per decision for the pushes compared, >= 1; beyond
   /// them only pushes whose start place is in straight sight compete.
   std::size_t path_searches = 1;
+  /// Pushes looked ahead, >= 1. With 1, a push's estimate ends with the
+  /// drive to the next object; with more, the `lookahead_beam` best pushes
+  /// are each followed by the best continuation of that many pushes on the
+  /// kinematic model (straight-line drives, half as long again where the
+  /// line is blocked), and a state left with objects but no push counts
+  /// twice carried_credit per object.
+  std::size_t lookahead = 1;
+  std::size_t lookahead_beam = 4;  ///< Pushes followed up at each level of the look-ahead, >= 1.
   /// The relocation search, when no out or group push exists:
   std::size_t max_depth = 3;              ///< Relocations in a row it looks ahead, >= 1.
   std::size_t max_nodes = 400;            ///< States it examines per decision, >= 1.
@@ -117,11 +125,20 @@ struct Candidate {
   double rotation = 0.0;
 };
 
+/// What a candidate set's pushes are, and under which conditions.
+enum class CandidateKind {
+  paper_out,  ///< Out pushes under the paper's Conditions 1-3, as Algorithm 3 examines them.
+  out,        ///< Out or group pushes (group where ExtendedConfig::group_pushes), as the extended planner examines them.
+  relocate,   ///< Relocations by CandidateSet::distance, as the extended planner examines them.
+};
+
 /// Candidate pushes of one object: T_min turned by each of `rotations` [rad,
 /// counter-clockwise], tried in that order.
 struct CandidateSet {
   std::size_t object_index = 0;
   std::span<const double> rotations;
+  CandidateKind kind = CandidateKind::paper_out;
+  double distance = 0.0;  ///< A relocation's length [m], > 0 (CandidateKind::relocate only).
 };
 
 /// What a candidate came to: the push when Conditions 1-3 hold, otherwise
@@ -191,8 +208,10 @@ class Planner {
   /// For each set, the first of its candidates that meets Conditions 1-3, as
   /// the rotating search would take it; where none does, the furthest
   /// condition any of them reached (no_clear_corridor for an empty set or an
-  /// object already outside). One reset serves them all. Throws
-  /// std::out_of_range for an object index outside World::objects.
+  /// object already outside; a relocation that fails its geometry reports
+  /// no_clear_corridor). One reset serves them all. Throws
+  /// std::out_of_range for an object index outside World::objects, and
+  /// std::invalid_argument for a relocation whose distance is not > 0.
   std::vector<CandidateResult> first_of(const World& world, const scenario::Robot& robot,
                                         std::span<const CandidateSet> sets, FirstOfOptions options);
   std::vector<CandidateResult> first_of(const World& world, const scenario::Robot& robot,

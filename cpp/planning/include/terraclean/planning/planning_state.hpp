@@ -65,6 +65,11 @@ class PlanningState {
 
   /// Object i left the territory.
   void remove(std::size_t i);
+  /// Object i is out of the spatial index only, for a look-ahead: the path
+  /// finder's grid still holds it, so paths are not to be asked until
+  /// unhide().
+  void hide(std::size_t i) { index_.remove(i); }
+  void unhide(std::size_t i) { index_.restore(i); }
   /// Object i now lies at `center` [m].
   void move(std::size_t i, const Vec2& center);
   /// Carries out `push` of object i under the kinematic model: its object
