@@ -23,6 +23,7 @@
 #include <unordered_map>
 #include <utility>
 
+#include "brightness_falloff.hpp"
 #include "floor_patterns.hpp"
 
 namespace terraclean::vision {
@@ -94,7 +95,8 @@ class CameraRenderer::Impl {
         line_width_(scenario.line_width),
         footprint_(scenario.robot.footprint),
         robot_marker_(0, scenario.robot.marker_size),
-        floor_markers_(std::move(floor_markers)) {
+        floor_markers_(std::move(floor_markers)),
+        falloff_(noise, camera.image().width, camera.image().height) {
     noise_.validate();
     if (!(line_width_ >= 0.0)) {
       throw std::invalid_argument("CameraRenderer: line_width must be >= 0, got " + std::to_string(line_width_));
@@ -110,11 +112,7 @@ class CameraRenderer::Impl {
     for (const FloorMarker& m : floor_markers_) {
       floor_patterns_.emplace_back(m.id, m.size);
     }
-    const double diagonal2 = 0.25 * (std::pow(width_ - 1.0, 2) + std::pow(height_ - 1.0, 2));
-    inverse_corner_radius2_ = diagonal2 > 0.0 ? 1.0 / diagonal2 : 0.0;
-    if (noise_.blur > 0.0) {
-      blur_size_ = cvRound(noise_.blur * 6.0 + 1.0) | 1;  // OpenCV's own choice for 8-bit images
-    }
+    blur_size_ = lens_blur_kernel(noise_);
     build_floor_map();
     render_floor();
   }
@@ -170,13 +168,8 @@ class CameraRenderer::Impl {
 
  private:
   /// Brightness gain of pixel (u, v): the left-to-right gradient times the
-  /// vignetting, 1 - vignetting * (radius / corner radius)^2.
-  double gain(int u, int v) const {
-    const double across = width_ > 1 ? static_cast<double>(u) / (width_ - 1) : 0.0;
-    const double du = u - 0.5 * (width_ - 1);
-    const double dv = v - 0.5 * (height_ - 1);
-    return (1.0 - noise_.gradient * across) * (1.0 - noise_.vignetting * (du * du + dv * dv) * inverse_corner_radius2_);
-  }
+  /// vignetting.
+  double gain(int u, int v) const { return falloff_.gain(u, v); }
 
   std::optional<Vec2> exact_floor_point(double u, double v) const { return camera_.floor_point({u, v}); }
 
@@ -491,7 +484,7 @@ class CameraRenderer::Impl {
   std::vector<FloorMarker> floor_markers_;
   std::vector<MarkerPattern> floor_patterns_;
   std::unordered_map<std::string, std::size_t> palette_index_;
-  double inverse_corner_radius2_ = 0.0;
+  BrightnessFalloff falloff_;
   int blur_size_ = 0;   ///< Gaussian kernel side [px]; 0 without blur.
   cv::Mat floor_map_;   ///< CV_32FC2: the floor point of each pixel [m]; NaN where the ray misses the floor.
   cv::Mat raw_floor_;   ///< CV_8UC3: the static floor with falloff, before the lens blur.
