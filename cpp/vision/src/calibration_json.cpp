@@ -79,7 +79,21 @@ Json calibration_to_json(const Calibration& calibration) {
   return document;
 }
 
-Calibration calibration_from_json(const Json& document, const std::string& source) {
+namespace {
+
+/// What a calibration document holds, read and checked.
+struct Contents {
+  ImageSize image;
+  std::optional<Eigen::Matrix3d> image_to_floor;  ///< nullopt in a lens-only file
+  std::optional<Intrinsics> intrinsics;
+  std::optional<Distortion> distortion;
+};
+
+enum class Kind { whole, lens };
+
+/// Reads `document`, a whole calibration or (for Kind::lens) a lens-only
+/// one; throws CalibrationError with every problem.
+Contents read_contents(const Json& document, const std::string& source, Kind kind) {
   Reader reader;
   const auto report = [&]() {
     std::string text;
@@ -113,7 +127,7 @@ Calibration calibration_from_json(const Json& document, const std::string& sourc
   if (const Json* version = member("version"); version && *version != kVersion) {
     reader.fail("/version", "must be " + std::to_string(kVersion), *version);
   }
-  ImageSize image;
+  Contents contents;
   if (const Json* size = member("image_size")) {
     if (!size->is_array() || size->size() != 2) {
       reader.fail("/image_size", "must be [width, height] in pixels", *size);
@@ -123,20 +137,25 @@ Calibration calibration_from_json(const Json& document, const std::string& sourc
         if (!side.is_number_integer() || side.get<long long>() <= 0 || side.get<long long>() > 100000) {
           reader.fail("/image_size/" + std::to_string(i), "must be a positive integer (pixels)", side);
         } else {
-          (i == 0 ? image.width : image.height) = side.get<int>();
+          (i == 0 ? contents.image.width : contents.image.height) = side.get<int>();
         }
       }
     }
   }
-  std::optional<Eigen::Matrix3d> image_to_floor;
   if (const Json* h = member("image_to_floor")) {
-    image_to_floor = reader.matrix(*h, "/image_to_floor");
-    if (image_to_floor && !(std::abs(image_to_floor->determinant()) > 1e-300)) {
-      reader.fail("/image_to_floor", "must be an invertible homography", *h);
-      image_to_floor.reset();
+    if (h->is_null() && kind == Kind::whole) {
+      reader.fail("/image_to_floor",
+                  "must be a 3x3 homography; null is a lens-only calibration, which the floor calibration "
+                  "(terraclean calibrate IMAGE --lens FILE ...) completes",
+                  *h);
+    } else if (!h->is_null()) {
+      contents.image_to_floor = reader.matrix(*h, "/image_to_floor");
+      if (contents.image_to_floor && !(std::abs(contents.image_to_floor->determinant()) > 1e-300)) {
+        reader.fail("/image_to_floor", "must be an invertible homography", *h);
+        contents.image_to_floor.reset();
+      }
     }
   }
-  std::optional<Intrinsics> intrinsics;
   if (const Json* k = member("camera_matrix"); k && !k->is_null()) {
     if (const auto m = reader.matrix(*k, "/camera_matrix")) {
       const Eigen::Matrix3d& km = *m;
@@ -144,26 +163,34 @@ Calibration calibration_from_json(const Json& document, const std::string& sourc
           km(2, 1) != 0.0 || km(2, 2) != 1.0) {
         reader.fail("/camera_matrix", "must be [[fx, 0, cx], [0, fy, cy], [0, 0, 1]] with fx, fy > 0", *k);
       } else {
-        intrinsics = Intrinsics{km(0, 0), km(1, 1), km(0, 2), km(1, 2)};
+        contents.intrinsics = Intrinsics{km(0, 0), km(1, 1), km(0, 2), km(1, 2)};
       }
     }
+  } else if (k && kind == Kind::lens) {
+    reader.fail("/camera_matrix", "must be [[fx, 0, cx], [0, fy, cy], [0, 0, 1]] for a lens", *k);
   }
-  std::optional<Distortion> distortion;
   if (const Json* d = member("distortion"); d && !d->is_null()) {
     bool ok = d->is_array() && (d->size() == 4 || d->size() == 5);
     for (std::size_t i = 0; ok && i < d->size(); ++i) ok = reader.finite_number((*d)[i]);
     if (!ok) {
       reader.fail("/distortion", "must be null or [k1, k2, p1, p2] or [k1, k2, p1, p2, k3] of finite numbers", *d);
     } else {
-      distortion = Distortion{(*d)[0].get<double>(), (*d)[1].get<double>(), (*d)[2].get<double>(),
-                              (*d)[3].get<double>(), d->size() == 5 ? (*d)[4].get<double>() : 0.0};
-      if (!intrinsics && reader.problems.empty()) {
+      contents.distortion = Distortion{(*d)[0].get<double>(), (*d)[1].get<double>(), (*d)[2].get<double>(),
+                                       (*d)[3].get<double>(), d->size() == 5 ? (*d)[4].get<double>() : 0.0};
+      if (!contents.intrinsics && reader.problems.empty()) {
         reader.fail("/distortion", "needs a camera_matrix to undistort with", *d);
       }
     }
   }
   if (!reader.problems.empty()) report();
-  return Calibration(image, *image_to_floor, intrinsics, distortion);
+  return contents;
+}
+
+}  // namespace
+
+Calibration calibration_from_json(const Json& document, const std::string& source) {
+  const Contents contents = read_contents(document, source, Kind::whole);
+  return Calibration(contents.image, *contents.image_to_floor, contents.intrinsics, contents.distortion);
 }
 
 Calibration parse_calibration(std::string_view text, const std::string& source) {
@@ -180,6 +207,35 @@ Calibration load_calibration(const std::string& path) { return parse_calibration
 
 void save_calibration(const Calibration& calibration, const std::string& path) {
   scenario::write_file_atomically(path, scenario::layout_json(calibration_to_json(calibration)));
+}
+
+Json lens_file_to_json(const LensFile& lens) {
+  const Distortion& d = lens.lens.distortion;
+  return {{"format", kFormat},
+          {"version", kVersion},
+          {"image_size", Json::array({lens.image.width, lens.image.height})},
+          {"image_to_floor", nullptr},
+          {"camera_matrix", matrix_json(lens.lens.intrinsics.matrix())},
+          {"distortion", Json::array({d.k1, d.k2, d.p1, d.p2, d.k3})}};
+}
+
+LensFile lens_file_from_json(const Json& document, const std::string& source) {
+  const Contents contents = read_contents(document, source, Kind::lens);
+  return {contents.image, {*contents.intrinsics, contents.distortion.value_or(Distortion{})}};
+}
+
+LensFile load_lens_file(const std::string& path) {
+  Json document;
+  try {
+    document = scenario::parse_json_text(scenario::read_file(path), path);
+  } catch (const scenario::ScenarioError& error) {
+    throw CalibrationError(error.what());
+  }
+  return lens_file_from_json(document, path);
+}
+
+void save_lens_file(const LensFile& lens, const std::string& path) {
+  scenario::write_file_atomically(path, scenario::layout_json(lens_file_to_json(lens)));
 }
 
 }  // namespace terraclean::vision

@@ -14,6 +14,12 @@
 
 namespace terraclean::vision {
 
+/// A camera's lens: intrinsics and distortion.
+struct Lens {
+  Intrinsics intrinsics;
+  Distortion distortion;
+};
+
 /// What the detector needs to turn pixels into floor coordinates.
 class Calibration {
  public:
@@ -77,5 +83,24 @@ Calibration parse_calibration(std::string_view text, const std::string& source =
 Calibration load_calibration(const std::string& path);
 /// Writes atomically: the file is either the old one or the whole new one.
 void save_calibration(const Calibration& calibration, const std::string& path);
+
+/// A lens-only calibration: the lens of a camera at one image size, before
+/// the floor is known. Its file is a `terraclean-camera` file whose
+/// `image_to_floor` is null; the floor calibration (calibrate_from_markers,
+/// calibrate_from_territory) reads it and writes the whole calibration.
+struct LensFile {
+  ImageSize image;
+  Lens lens;
+};
+
+nlohmann::ordered_json lens_file_to_json(const LensFile& lens);
+/// The lens of a calibration document, lens-only or whole: its image size,
+/// camera matrix and distortion (none if null). Throws CalibrationError
+/// naming `source`, the field and the value, or that it has no camera_matrix.
+LensFile lens_file_from_json(const nlohmann::ordered_json& document, const std::string& source = "<json>");
+/// Throws scenario::FileError if unreadable, CalibrationError if invalid.
+LensFile load_lens_file(const std::string& path);
+/// Writes atomically, as save_calibration does.
+void save_lens_file(const LensFile& lens, const std::string& path);
 
 }  // namespace terraclean::vision

@@ -13,12 +13,6 @@
 
 namespace terraclean::vision {
 
-/// A camera's lens: intrinsics and distortion.
-struct Lens {
-  Intrinsics intrinsics;
-  Distortion distortion;
-};
-
 /// An ArUco marker (DICT_4X4_50) on the floor, by id, and where its centre is [m].
 struct MarkerPlacement {
   int id = 1;
