@@ -7,6 +7,8 @@ add_library(terraclean_vision
   src/camera_noise.cpp
   src/calibration.cpp
   src/calibration_json.cpp
+  src/chessboard.cpp
+  src/chessboard_renderer.cpp
   src/frame_source.cpp
   src/detection_overlay.cpp
   src/scene_calibration.cpp
