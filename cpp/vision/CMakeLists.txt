@@ -9,6 +9,7 @@ add_library(terraclean_vision
   src/calibration_json.cpp
   src/chessboard.cpp
   src/chessboard_renderer.cpp
+  src/lens_calibration.cpp
   src/frame_source.cpp
   src/detection_overlay.cpp
   src/scene_calibration.cpp
