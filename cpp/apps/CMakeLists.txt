@@ -11,6 +11,7 @@ add_executable(terraclean_cli
   examples_command.cpp
   detect_command.cpp
   calibrate_command.cpp
+  calibrate_lens.cpp
   stop_signal.cpp
   robot_sim_command.cpp
   control_command.cpp)

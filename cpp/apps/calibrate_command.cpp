@@ -1,6 +1,7 @@
 // `terraclean calibrate IMAGE -o cam.json`: the camera calibration from the
 // scene, either floor markers at known places or the territory's outline and
-// its known size.
+// its known size; or, with --chessboard, the lens calibration from views of
+// a chessboard (calibrate_lens.hpp) that the floor calibration completes.
 
 #include <cmath>
 #include <cstdio>
@@ -13,6 +14,7 @@
 
 #include <opencv2/imgcodecs.hpp>
 
+#include "calibrate_lens.hpp"
 #include "commands.hpp"
 #include "exit_codes.hpp"
 #include "terraclean/scenario/generator.hpp"
@@ -27,12 +29,19 @@ namespace {
 using geometry::Vec2;
 
 struct CalibrateArguments {
-  std::string image;
+  std::vector<std::string> images;   // one for the floor; the chessboard views for the lens
   std::string output;
   std::vector<std::string> markers;  // "ID:X,Y"
   std::string territory;             // "circle:R" or "square:S"
   std::string scenario;              // a scenario whose territory is seen
   std::string lens;                  // a calibration file whose camera_matrix and distortion to use
+  std::string chessboard;            // "COLSxROWS": calibrate the lens instead
+  double square = 0.0;               // [m]
+  bool square_given = false;
+  std::string camera;                // chessboard views from a camera
+  std::size_t frames = 15;
+  bool frames_given = false;
+  bool k3 = false;
   bool quiet = false;
 };
 
@@ -61,13 +70,16 @@ vision::MarkerPlacement parse_marker(const std::string& text) {
   return marker;
 }
 
-std::optional<vision::Lens> load_lens(const std::string& path) {
+/// The lens of `path`, lens-only or whole, for images of `size`.
+std::optional<vision::Lens> load_lens(const std::string& path, const cv::Mat& frame) {
   if (path.empty()) return std::nullopt;
-  const vision::Calibration file = vision::load_calibration(path);
-  if (!file.intrinsics()) {
-    throw std::invalid_argument(path + ": --lens needs a calibration with a camera_matrix");
+  const vision::LensFile file = vision::load_lens_file(path);
+  if (file.image.width != frame.cols || file.image.height != frame.rows) {
+    throw std::invalid_argument("--lens " + path + " is for " + std::to_string(file.image.width) + "x" +
+                                std::to_string(file.image.height) + " images, the image is " +
+                                std::to_string(frame.cols) + "x" + std::to_string(frame.rows));
   }
-  return vision::Lens{*file.intrinsics(), file.distortion().value_or(vision::Distortion{})};
+  return file.lens;
 }
 
 geometry::ConvexRegion territory_of(const CalibrateArguments& args) {
@@ -79,16 +91,50 @@ geometry::ConvexRegion territory_of(const CalibrateArguments& args) {
   return scenario::territory_of(spec);
 }
 
+int run_lens(const CalibrateArguments& args) {
+  if (!args.markers.empty() || !args.territory.empty() || !args.scenario.empty() || !args.lens.empty()) {
+    throw std::invalid_argument("--chessboard calibrates the lens, --marker, --territory, --scenario and --lens the "
+                                "floor: first the lens, then the floor with --lens");
+  }
+  if (!args.square_given) {
+    throw std::invalid_argument("--chessboard needs --square, the side of a square in metres");
+  }
+  if (args.frames_given && args.camera.empty()) {
+    throw std::invalid_argument("--frames counts the views from --camera");
+  }
+  LensCalibrateArguments lens;
+  lens.images = args.images;
+  lens.camera = args.camera;
+  lens.frames = args.frames;
+  lens.chessboard = args.chessboard;
+  lens.square = args.square;
+  lens.k3 = args.k3;
+  lens.output = args.output;
+  lens.quiet = args.quiet;
+  return run_lens_calibration(lens);
+}
+
 int run_calibrate(const CalibrateArguments& args) {
+  if (!args.chessboard.empty()) {
+    return run_lens(args);
+  }
+  if (args.square_given || !args.camera.empty() || args.frames_given || args.k3) {
+    throw std::invalid_argument("--square, --camera, --frames and --k3 are for the lens calibration, with --chessboard");
+  }
   const int ways = (args.markers.empty() ? 0 : 1) + (args.territory.empty() ? 0 : 1) + (args.scenario.empty() ? 0 : 1);
   if (ways != 1) {
-    throw std::invalid_argument("give exactly one of --marker (4 or more), --territory or --scenario");
+    throw std::invalid_argument("give exactly one of --marker (4 or more), --territory or --scenario, or "
+                                "--chessboard for the lens");
   }
-  const cv::Mat frame = cv::imread(args.image, cv::IMREAD_COLOR);
+  if (args.images.size() != 1) {
+    throw std::invalid_argument("the floor calibration takes one IMAGE, got " + std::to_string(args.images.size()));
+  }
+  const std::string& image = args.images.front();
+  const cv::Mat frame = cv::imread(image, cv::IMREAD_COLOR);
   if (frame.empty()) {
-    throw std::invalid_argument("cannot read image " + args.image + " (a PNG, JPEG or other format OpenCV reads)");
+    throw std::invalid_argument("cannot read image " + image + " (a PNG, JPEG or other format OpenCV reads)");
   }
-  const std::optional<vision::Lens> lens = load_lens(args.lens);
+  const std::optional<vision::Lens> lens = load_lens(args.lens, frame);
   vision::Calibration calibration = [&] {
     if (!args.markers.empty()) {
       std::vector<vision::MarkerPlacement> markers;
@@ -111,18 +157,35 @@ int run_calibrate(const CalibrateArguments& args) {
 
 void add_calibrate_command(CLI::App& app, int& status) {
   auto* command = app.add_subcommand(
-      "calibrate", "Write a camera calibration from an image of floor markers or of the territory's line");
+      "calibrate",
+      "Write a camera calibration from an image of floor markers or of the territory's line, or the lens's from "
+      "views of a chessboard");
   auto args = std::make_shared<CalibrateArguments>();
-  command->add_option("IMAGE", args->image, "Camera image of the scene")->required();
+  command->add_option("IMAGES", args->images,
+                      "Camera image of the scene; with --chessboard, the images of the board (15 or so)");
   command->add_option("-o,--output", args->output, "Calibration file to write (terraclean-camera JSON)")->required();
   command->add_option("--marker", args->markers,
                       "A floor marker ID:X,Y (DICT_4X4_50 id and centre in metres); give 4 or more");
   command->add_option("--territory", args->territory,
                       "The territory's true size, circle:RADIUS or square:SIDE [m], centred on the origin");
   command->add_option("--scenario", args->scenario, "A scenario whose territory is the one seen");
-  command->add_option("--lens", args->lens, "A calibration file whose camera_matrix and distortion to undistort with");
+  command->add_option("--lens", args->lens,
+                      "A calibration file (lens-only or whole) whose camera_matrix and distortion to undistort with");
+  command->add_option("--chessboard", args->chessboard,
+                      "Calibrate the lens from a chessboard of COLSxROWS inner corners (e.g. 9x6); writes a lens-only "
+                      "file for --lens");
+  auto* square = command->add_option("--square", args->square, "With --chessboard: the side of a square [m]");
+  command->add_option("--camera", args->camera,
+                      "With --chessboard: take the views from a device index, video file or stream URL");
+  auto* frames = command->add_option("--frames", args->frames,
+                                     "With --camera: how many distinct views of the board to collect (default 15)");
+  command->add_flag("--k3", args->k3, "With --chessboard: fit the radial term k3 too (wide-angle lenses)");
   command->add_flag("-q,--quiet", args->quiet, "Print nothing on success");
-  command->callback([args, &status] { status = run_reporting_errors([&] { return run_calibrate(*args); }); });
+  command->callback([args, square, frames, &status] {
+    args->square_given = square->count() > 0;
+    args->frames_given = frames->count() > 0;
+    status = run_reporting_errors([&] { return run_calibrate(*args); });
+  });
 }
 
 }  // namespace terraclean::apps

@@ -276,5 +276,189 @@ TEST(VisionLensCalibration, ALensFileIsACalibrationWithoutTheFloor) {
   std::filesystem::remove_all(folder);
 }
 
+/// A command's exit status and what it printed (stdout and stderr).
+struct CommandRun {
+  int status = -1;
+  std::string output;
+};
+
+CommandRun run(const std::string& arguments) {
+  const std::string command = std::string(TERRACLEAN_CLI) + " " + arguments + " 2>&1";
+  FILE* pipe = ::popen(command.c_str(), "r");
+  CommandRun result;
+  if (pipe == nullptr) return result;
+  char buffer[4096];
+  while (const std::size_t n = std::fread(buffer, 1, sizeof buffer, pipe)) result.output.append(buffer, n);
+  const int status = ::pclose(pipe);
+  result.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return result;
+}
+
+/// A temporary folder, removed with everything in it at the end of the test.
+class Folder {
+ public:
+  explicit Folder(const std::string& name)
+      : path_(std::filesystem::temp_directory_path() / (name + "-" + std::to_string(::getpid()))) {
+    std::filesystem::create_directories(path_);
+  }
+  ~Folder() { std::filesystem::remove_all(path_); }
+  Folder(const Folder&) = delete;
+  Folder& operator=(const Folder&) = delete;
+  std::string file(const std::string& name) const { return (path_ / name).string(); }
+
+ private:
+  std::filesystem::path path_;
+};
+
+/// Writes the board views as board-00.png, ... and returns their names, space-separated.
+std::string write_board_images(const Folder& folder, const std::vector<cv::Mat>& images) {
+  std::string names;
+  for (std::size_t n = 0; n < images.size(); ++n) {
+    char name[32];
+    std::snprintf(name, sizeof name, "board-%02zu.png", n);
+    EXPECT_TRUE(cv::imwrite(folder.file(name), images[n]));
+    names += " " + folder.file(name);
+  }
+  return names;
+}
+
+TEST(VisionLensCalibration, CalibrateCommandWritesALensFile) {
+  const Folder folder("tc-lens-cli");
+  const PinholeCamera camera = distorted_camera();
+  const std::string images = write_board_images(folder, board_images(camera, 15, 1, CameraNoise::moderate(2)));
+  const std::string lens = folder.file("lens.json");
+  const CommandRun done = run("calibrate --chessboard 9x6 --square 0.025" + images + " -o " + lens);
+  ASSERT_EQ(done.status, 0) << done.output;
+  EXPECT_NE(done.output.find("lens of a 1280x720 camera from 15 of 15 views of a 9x6 chessboard"), std::string::npos)
+      << done.output;
+  EXPECT_NE(done.output.find("RMS reprojection error"), std::string::npos);
+  EXPECT_NE(done.output.find("board-14.png: "), std::string::npos);
+  const LensFile file = load_lens_file(lens);
+  EXPECT_LT(largest_intrinsics_error(file.lens.intrinsics, camera.intrinsics()), 0.01);
+  EXPECT_EQ(file.image.width, 1280);
+}
+
+TEST(VisionLensCalibration, CalibrateCommandErrorsNameTheProblemAndLeaveNoFile) {
+  const Folder folder("tc-lens-cli-errors");
+  const PinholeCamera camera = distorted_camera();
+  const std::vector<cv::Mat> views = board_images(camera, 4, 5);
+  const std::string images = write_board_images(folder, views);
+  const std::string blank_a = folder.file("blank-a.png");
+  const std::string blank_b = folder.file("blank-b.png");
+  ASSERT_TRUE(cv::imwrite(blank_a, cv::Mat(720, 1280, CV_8UC3, cv::Scalar(110, 110, 110))));
+  ASSERT_TRUE(cv::imwrite(blank_b, cv::Mat(720, 1280, CV_8UC3, cv::Scalar(200, 200, 200))));
+  const std::string never = folder.file("never.json");
+
+  const CommandRun no_size = run("calibrate --chessboard 7 --square 0.025" + images + " -o " + never);
+  EXPECT_EQ(no_size.status, 2) << no_size.output;
+  EXPECT_NE(no_size.output.find("--chessboard must be COLSxROWS"), std::string::npos) << no_size.output;
+  EXPECT_NE(no_size.output.find("got '7'"), std::string::npos) << no_size.output;
+  const CommandRun zero = run("calibrate --chessboard 0x5 --square 0.025" + images + " -o " + never);
+  EXPECT_EQ(zero.status, 2) << zero.output;
+  EXPECT_NE(zero.output.find("--chessboard '0x5': chessboard columns must be 3 to 100 inner corners, got 0"),
+            std::string::npos)
+      << zero.output;
+  const CommandRun square = run("calibrate --chessboard 9x6 --square -1" + images + " -o " + never);
+  EXPECT_EQ(square.status, 2) << square.output;
+  EXPECT_NE(square.output.find("--square must be the side of a square in metres, > 0, got -1"), std::string::npos)
+      << square.output;
+
+  // Two of four images show no board: too few views, naming those two.
+  const std::string first = folder.file("board-00.png");
+  const std::string second = folder.file("board-01.png");
+  const CommandRun boardless =
+      run("calibrate --chessboard 9x6 --square 0.025 " + first + " " + blank_a + " " + second + " " + blank_b + " -o " + never);
+  EXPECT_EQ(boardless.status, 1) << boardless.output;
+  EXPECT_NE(boardless.output.find("found it in 2; no 9x6 chessboard found in " + blank_a + ", " + blank_b),
+            std::string::npos)
+      << boardless.output;
+
+  const std::string missing = folder.file("missing.png");
+  const CommandRun unreadable = run("calibrate --chessboard 9x6 --square 0.025" + images + " " + missing + " -o " + never);
+  EXPECT_EQ(unreadable.status, 2) << unreadable.output;
+  EXPECT_NE(unreadable.output.find("cannot read image " + missing), std::string::npos) << unreadable.output;
+  EXPECT_FALSE(std::filesystem::exists(never));
+
+  // A failure leaves an existing file as it was.
+  scenario::write_file_atomically(never, "old\n");
+  EXPECT_EQ(run("calibrate --chessboard 9x6 --square 0.025 " + first + " " + blank_a + " -o " + never).status, 1);
+  EXPECT_EQ(scenario::read_file(never), "old\n");
+
+  // Only a whole calibration detects.
+  const std::string lens = folder.file("lens.json");
+  ASSERT_EQ(run("calibrate -q --chessboard 9x6 --square 0.025" + images + " -o " + lens).status, 0);
+  const CommandRun detect = run("detect " + first + " --calib " + lens);
+  EXPECT_EQ(detect.status, 2) << detect.output;
+  EXPECT_NE(detect.output.find("null is a lens-only calibration"), std::string::npos) << detect.output;
+  const CommandRun mixed = run("calibrate --chessboard 9x6 --square 0.025 --territory circle:0.5" + images + " -o " + never);
+  EXPECT_EQ(mixed.status, 2) << mixed.output;
+}
+
+/// Largest floor error of `calibration` over a grid of the territory [m].
+double largest_floor_error(const Calibration& calibration, const PinholeCamera& camera, double half_width) {
+  double worst = 0.0;
+  for (double x = -half_width; x <= half_width + 1e-9; x += half_width / 5.0) {
+    for (double y = -half_width; y <= half_width + 1e-9; y += half_width / 5.0) {
+      const Vec2 floor{x, y};
+      worst = std::max(worst, (calibration.to_floor(*camera.project(floor)) - floor).norm());
+    }
+  }
+  return worst;
+}
+
+TEST(VisionLensCalibration, LensThenFloorThenDetectOnATiltedDistortedCamera) {
+  const Folder folder("tc-lens-chain");
+  const scenario::Scenario ring = testing::kegelring();
+  const PinholeCamera camera = distorted_camera();
+  const std::string images = write_board_images(folder, board_images(camera, 15, 3, CameraNoise::moderate(6)));
+  const std::string lens = folder.file("lens.json");
+  ASSERT_EQ(run("calibrate -q --chessboard 9x6 --square 0.025" + images + " -o " + lens).status, 0);
+
+  // The scene, with four floor markers outside the ring.
+  const std::vector<FloorMarker> markers{{1, {-0.8, 0.42}, 0.08, 0.0}, {2, {0.8, 0.42}, 0.08, 0.3},
+                                         {3, {0.8, -0.42}, 0.08, 0.0}, {4, {-0.8, -0.42}, 0.08, -0.2}};
+  const CameraRenderer renderer(ring, camera, CameraNoise::moderate(3), markers);
+  const std::string frame = folder.file("frame.png");
+  ASSERT_TRUE(cv::imwrite(frame, renderer.render(initial_scene(ring), 0)));
+  const std::string placed = " --marker 1:-0.8,0.42 --marker 2:0.8,0.42 --marker 3:0.8,-0.42 --marker 4:-0.8,-0.42";
+  const std::string calib = folder.file("cam.json");
+  const CommandRun floor = run("calibrate " + frame + placed + " --lens " + lens + " -o " + calib);
+  ASSERT_EQ(floor.status, 0) << floor.output;
+  const std::string bare = folder.file("no-lens.json");
+  ASSERT_EQ(run("calibrate -q " + frame + placed + " -o " + bare).status, 0);
+
+  const double with_lens = largest_floor_error(load_calibration(calib), camera, 0.55);
+  const double without = largest_floor_error(load_calibration(bare), camera, 0.55);
+  RecordProperty("largest_floor_error_mm", std::to_string(1000.0 * with_lens));
+  RecordProperty("largest_floor_error_without_lens_mm", std::to_string(1000.0 * without));
+  EXPECT_LT(with_lens, 0.002);
+  EXPECT_LT(with_lens, 0.5 * without);
+
+  const CommandRun detect = run("detect " + frame + " --calib " + calib + " --json --scenario " +
+                         std::string(TERRACLEAN_EXAMPLES_DIR) + "/kegelring.json");
+  ASSERT_EQ(detect.status, 0) << detect.output;
+  const auto seen = nlohmann::json::parse(detect.output);
+  ASSERT_EQ(seen["objects"].size(), ring.objects.size()) << seen["objects"].dump();
+  std::vector<double> centres;
+  for (const scenario::Object& object : ring.objects) {
+    double nearest = 1e9;
+    for (const auto& found : seen["objects"]) {
+      nearest = std::min(nearest, (Vec2(found["position"][0].get<double>(), found["position"][1].get<double>()) -
+                                   object.position).norm());
+    }
+    centres.push_back(nearest);
+  }
+  RecordProperty("median_object_error_mm", std::to_string(1000.0 * median(centres)));
+  RecordProperty("largest_object_error_mm", std::to_string(1000.0 * largest(centres)));
+  EXPECT_LT(median(centres), 0.003);
+  EXPECT_LT(largest(centres), 0.010);
+  ASSERT_FALSE(seen["robot"].is_null());
+  const Vec2 robot(seen["robot"]["pose"][0].get<double>(), seen["robot"]["pose"][1].get<double>());
+  RecordProperty("robot_error_mm", std::to_string(1000.0 * (robot - ring.robot.pose.position).norm()));
+  EXPECT_LT((robot - ring.robot.pose.position).norm(), 0.003);
+  ASSERT_TRUE(seen["territory"].contains("circle")) << seen["territory"].dump();
+  EXPECT_NEAR(seen["territory"]["circle"]["radius"].get<double>(), ring.territory.radius(), 0.005);
+}
+
 }  // namespace
 }  // namespace terraclean::vision
