@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/videoio.hpp>
 #include <string>
 #include <vector>
 
@@ -392,6 +393,39 @@ TEST(VisionLensCalibration, CalibrateCommandErrorsNameTheProblemAndLeaveNoFile) 
   EXPECT_NE(detect.output.find("null is a lens-only calibration"), std::string::npos) << detect.output;
   const CommandRun mixed = run("calibrate --chessboard 9x6 --square 0.025 --territory circle:0.5" + images + " -o " + never);
   EXPECT_EQ(mixed.status, 2) << mixed.output;
+}
+
+TEST(VisionLensCalibration, CalibrateCommandCollectsDistinctViewsFromAVideo) {
+  const Folder folder("tc-lens-video");
+  const PinholeCamera camera = distorted_camera();
+  const std::string video = folder.file("boards.mp4");
+  {
+    // Each of 8 views held for 3 frames, with a frame without the board between.
+    cv::VideoWriter writer(video, cv::VideoWriter::fourcc('m', 'p', '4', 'v'), 25.0, cv::Size(1280, 720));
+    ASSERT_TRUE(writer.isOpened());
+    const cv::Mat empty(720, 1280, CV_8UC3, cv::Scalar(110, 110, 110));
+    for (const cv::Mat& view : board_images(camera, 8, 9, CameraNoise::moderate(1))) {
+      for (int i = 0; i < 3; ++i) writer.write(view);
+      writer.write(empty);
+    }
+  }
+  const std::string lens = folder.file("lens.json");
+  const CommandRun five = run("calibrate --chessboard 9x6 --square 0.025 --camera " + video + " --frames 5 -o " + lens);
+  ASSERT_EQ(five.status, 0) << five.output;
+  EXPECT_NE(five.output.find("from 5 of 5 views"), std::string::npos) << five.output;
+  EXPECT_NE(five.output.find("view 5 of 5: frame 16"), std::string::npos) << five.output;
+  // The stream ends first: the 8 distinct views it has.
+  const CommandRun all = run("calibrate --chessboard 9x6 --square 0.025 --camera " + video + " --frames 20 -o " + lens);
+  ASSERT_EQ(all.status, 0) << all.output;
+  EXPECT_NE(all.output.find("from 8 of 8 views"), std::string::npos) << all.output;
+  EXPECT_LT(largest_intrinsics_error(load_lens_file(lens).lens.intrinsics, camera.intrinsics()), 0.01);
+  const CommandRun both = run("calibrate --chessboard 9x6 --square 0.025 --camera " + video + " " +
+                              folder.file("x.png") + " -o " + lens);
+  EXPECT_EQ(both.status, 2) << both.output;
+  const CommandRun none = run("calibrate --chessboard 9x6 --square 0.025 --camera " + folder.file("none.mp4") +
+                              " -o " + lens);
+  EXPECT_EQ(none.status, 2) << none.output;
+  EXPECT_NE(none.output.find("cannot open camera source"), std::string::npos) << none.output;
 }
 
 /// Largest floor error of `calibration` over a grid of the territory [m].
