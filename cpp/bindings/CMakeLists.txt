@@ -13,6 +13,7 @@ pybind11_add_module(_core
   bind_env.cpp
   bind_vector_env.cpp
   bind_vision.cpp
+  bind_lens_calibration.cpp
   bind_link.cpp)
 target_link_libraries(_core PRIVATE terraclean::scenario terraclean::planning terraclean::behavior terraclean::env terraclean::render terraclean::vision terraclean::link opencv_imgcodecs opencv_imgproc)
 target_compile_definitions(_core PRIVATE TERRACLEAN_VERSION="${PROJECT_VERSION}")

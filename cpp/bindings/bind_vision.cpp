@@ -21,6 +21,7 @@
 #include "terraclean/vision/camera_renderer.hpp"
 #include "terraclean/vision/detections_json.hpp"
 #include "terraclean/vision/detector.hpp"
+#include "terraclean/vision/lens_calibration.hpp"
 #include "terraclean/vision/scene_calibration.hpp"
 #include "terraclean/vision/tracker.hpp"
 
@@ -55,6 +56,28 @@ vision::CameraNoise noise_of(double level, std::uint64_t seed) {
     throw py::value_error("noise must be within [0, 20] (0 clean, 1 moderate), got " + std::to_string(level));
   }
   return vision::CameraNoise::scaled(level, seed);
+}
+
+/// The lens of a LensCalibration or of a Calibration with a camera matrix; nullopt for None.
+std::optional<vision::Lens> lens_of(const py::object& lens) {
+  if (lens.is_none()) return std::nullopt;
+  if (py::isinstance<vision::LensCalibration>(lens)) return lens.cast<const vision::LensCalibration&>().lens;
+  if (py::isinstance<Calibration>(lens)) {
+    const auto& calibration = lens.cast<const Calibration&>();
+    if (!calibration.intrinsics()) {
+      throw py::value_error("lens: the calibration has no camera_matrix");
+    }
+    return vision::Lens{*calibration.intrinsics(), calibration.distortion().value_or(vision::Distortion{})};
+  }
+  throw py::type_error("lens must be a LensCalibration, a Calibration or None");
+}
+
+/// The image size a lens (as lens_of takes it) was calibrated at.
+std::pair<int, int> lens_size_of(const py::object& lens) {
+  const vision::ImageSize size = py::isinstance<vision::LensCalibration>(lens)
+                                     ? lens.cast<const vision::LensCalibration&>().image
+                                     : lens.cast<const Calibration&>().image();
+  return {size.width, size.height};
 }
 
 }  // namespace
@@ -172,15 +195,22 @@ void bind_vision(py::module_& m) {
   m.def(
       "calibrate_from_markers",
       [](const py::array_t<std::uint8_t, py::array::c_style | py::array::forcecast>& rgb,
-         const std::map<int, Pair>& markers) {
+         const std::map<int, Pair>& markers, const py::object& lens) {
         std::vector<vision::MarkerPlacement> placements;
         for (const auto& [id, center] : markers) placements.push_back({id, vec(center)});
         const cv::Mat bgr = bgr_of(rgb);
-        return without_gil([&] { return vision::calibrate_from_markers(bgr, placements); });
+        const std::optional<vision::Lens> lens_model = lens_of(lens);
+        if (lens_model && lens_size_of(lens) != std::pair<int, int>{bgr.cols, bgr.rows}) {
+          throw py::value_error("the lens is for " + std::to_string(lens_size_of(lens).first) + "x" +
+                                std::to_string(lens_size_of(lens).second) + " images, the image is " +
+                                std::to_string(bgr.cols) + "x" + std::to_string(bgr.rows));
+        }
+        return without_gil([&] { return vision::calibrate_from_markers(bgr, placements, lens_model); });
       },
-      "image"_a, "markers"_a,
+      "image"_a, "markers"_a, py::kw_only(), "lens"_a = py::none(),
       "The calibration from ArUco floor markers (DICT_4X4_50) seen in the image: markers maps id to its floor "
-      "centre (x, y) [m]; 4 or more.");
+      "centre (x, y) [m]; 4 or more. `lens`, a LensCalibration (calibrate_lens) or a Calibration with a camera "
+      "matrix, undistorts first.");
 }
 
 }  // namespace terraclean::bindings

@@ -13,6 +13,7 @@ void bind_behavior(pybind11::module_& module);
 void bind_env(pybind11::module_& module);
 void bind_vector_env(pybind11::module_& module);
 void bind_vision(pybind11::module_& module);
+void bind_lens_calibration(pybind11::module_& module);
 void bind_link(pybind11::module_& module);
 
 }  // namespace terraclean::bindings

@@ -15,5 +15,6 @@ PYBIND11_MODULE(_core, module) {
   terraclean::bindings::bind_env(module);
   terraclean::bindings::bind_vector_env(module);
   terraclean::bindings::bind_vision(module);
+  terraclean::bindings::bind_lens_calibration(module);
   terraclean::bindings::bind_link(module);
 }

@@ -11,6 +11,15 @@ coordinates are metres, angles radians (ARCHITECTURE.md, "Units and frames").
 >>> seen = vision.detect(frame, camera.calibration(), scenario=ring)
 >>> len(seen["objects"]), seen["robot"]["stale"]
 (8, False)
+
+The lens, as for a real camera, from views of a chessboard (9 x 6 inner
+corners of 25 mm here):
+
+>>> poses = vision.board_poses(camera, board=(9, 6), square=0.025, count=15, seed=1)
+>>> views = [vision.render_chessboard(camera, board=(9, 6), square=0.025, pose=p) for p in poses]
+>>> lens = vision.calibrate_lens(views, board=(9, 6), square=0.025)
+>>> bool(lens.rms < 0.5), len(lens.boardless)
+(True, 0)
 """
 
 from __future__ import annotations
@@ -19,16 +28,24 @@ from terraclean._core import (
     Calibration,
     CalibrationError,
     Camera,
+    LensCalibration,
+    board_poses,
     calibrate_from_markers,
+    calibrate_lens,
     detect,
     render_camera,
+    render_chessboard,
 )
 
 __all__ = [
     "Calibration",
     "CalibrationError",
     "Camera",
+    "LensCalibration",
+    "board_poses",
     "calibrate_from_markers",
+    "calibrate_lens",
     "detect",
     "render_camera",
+    "render_chessboard",
 ]

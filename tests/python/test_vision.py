@@ -189,3 +189,103 @@ def test_marker_height_needs_a_camera_matrix(cli, frame_files, tmp_path, ring, c
     assert negative.returncode == 2 and "--marker-height must be within [0, 1) m, got -1" in negative.stderr
     with pytest.raises(ValueError, match="marker_height"):
         vision.detect(np.zeros((720, 1280, 3), np.uint8), camera.calibration(), marker_height=2.0)
+
+
+BOARD = (9, 6)
+SQUARE = 0.025
+
+
+@pytest.fixture(scope="module")
+def distorted_camera(ring):
+    """The Kegelring's framing camera, tilted 20 degrees, with barrel distortion."""
+    return vision.Camera.framing(ring, tilt=math.radians(20), distortion=(-0.08, 0.02, 0.0, 0.0))
+
+
+@pytest.fixture(scope="module")
+def board_views(distorted_camera):
+    poses = vision.board_poses(distorted_camera, board=BOARD, square=SQUARE, count=15, seed=1)
+    return [vision.render_chessboard(distorted_camera, board=BOARD, square=SQUARE, pose=pose, noise=1.0, seed=5,
+                                     frame=i)
+            for i, pose in enumerate(poses)]
+
+
+def true_camera_matrix(camera):
+    """The camera matrix of `camera`'s exact calibration."""
+    return np.array(camera.calibration().to_dict()["camera_matrix"])
+
+
+def test_render_chessboard_is_an_rgb_view_reproducible_by_seed(distorted_camera):
+    pose = vision.board_poses(distorted_camera, board=BOARD, square=SQUARE, count=1, seed=4)[0]
+    clean = vision.render_chessboard(distorted_camera, board=BOARD, square=SQUARE, pose=pose)
+    assert clean.shape == (720, 1280, 3) and clean.dtype == np.uint8
+    assert np.array_equal(clean[..., 0], clean[..., 2])  # grey
+    assert {30, 225} <= set(np.unique(clean))  # black and white squares
+    noisy = vision.render_chessboard(distorted_camera, board=BOARD, square=SQUARE, pose=pose, noise=1.0, seed=2)
+    assert np.array_equal(noisy, vision.render_chessboard(distorted_camera, board=BOARD, square=SQUARE, pose=pose,
+                                                          noise=1.0, seed=2))
+    assert not np.array_equal(noisy, clean)
+    assert vision.board_poses(distorted_camera, count=3, seed=4)[0] == pose
+    with pytest.raises(ValueError, match="chessboard rows must be 3 to 100 inner corners, got 1"):
+        vision.render_chessboard(distorted_camera, board=(9, 1), pose=pose)
+
+
+def test_calibrate_lens_recovers_the_distorted_framing_camera(distorted_camera, board_views):
+    lens = vision.calibrate_lens(board_views, board=BOARD, square=SQUARE)
+    truth = true_camera_matrix(distorted_camera)
+    found = lens.camera_matrix
+    for index in [(0, 0), (1, 1), (0, 2), (1, 2)]:  # fx, fy, cx, cy within 1 %
+        assert found[index] == pytest.approx(truth[index], rel=0.01)
+    assert lens.rms < 0.5
+    assert lens.distortion[0] == pytest.approx(-0.08, abs=0.01)
+    assert lens.image_size == (1280, 720)
+    assert lens.boardless == [] and all(e is not None and e < 0.5 for e in lens.view_errors)
+
+
+def test_calibrate_lens_names_the_images_without_a_board(board_views):
+    blank = np.full_like(board_views[0], 110)
+    lens = vision.calibrate_lens([board_views[0], blank, *board_views[1:4]], board=BOARD, square=SQUARE)
+    assert lens.boardless == [1] and lens.view_errors[1] is None
+    with pytest.raises(vision.CalibrationError, match="found it in 2; no board found in images 1, 3"):
+        vision.calibrate_lens([board_views[0], blank, board_views[1], blank], board=BOARD, square=SQUARE)
+
+
+def test_lens_file_completes_into_a_floor_calibration(cli, ring, board_views, tmp_path):
+    lens = vision.calibrate_lens(board_views, board=BOARD, square=SQUARE)
+    lens_file = tmp_path / "lens.json"
+    lens.save(lens_file)
+    assert json.loads(lens_file.read_text())["image_to_floor"] is None
+    with pytest.raises(vision.CalibrationError, match="null is a lens-only calibration"):
+        vision.Calibration.load(lens_file)
+    # The territory's outline, undistorted through the lens, fixes the floor:
+    # the same lens looking straight down, as a circle needs.
+    straight = vision.Camera.framing(ring, distortion=(-0.08, 0.02, 0.0, 0.0))
+    png = tmp_path / "frame.png"
+    png.write_bytes(_core.encode_png(vision.render_camera(ring, camera=straight, seed=2)))
+    out = tmp_path / "cam.json"
+    result = run(cli, "calibrate", str(png), "--scenario", "kegelring", "--lens", str(lens_file), "-o", str(out))
+    assert result.returncode == 0, result.stderr
+    calibration = vision.Calibration.load(out)
+    for point in [(0.0, 0.0), (0.4, 0.2), (-0.3, -0.35)]:
+        assert math.dist(calibration.to_floor(straight.project(point)), point) < 0.003
+    small = tmp_path / "small.png"
+    small.write_bytes(_core.encode_png(np.zeros((480, 640, 3), np.uint8)))
+    wrong = run(cli, "calibrate", str(small), "--territory", "circle:0.5", "--lens", str(lens_file), "-o", str(out))
+    assert wrong.returncode == 2 and "is for 1280x720 images, the image is 640x480" in wrong.stderr
+    with pytest.raises(ValueError, match="the lens is for 1280x720 images"):
+        vision.calibrate_from_markers(np.zeros((480, 640, 3), np.uint8), {1: (0, 0)}, lens=lens)
+
+
+def test_calibrate_command_from_chessboard_images(cli, board_views, tmp_path):
+    names = []
+    for i, view in enumerate(board_views[:8]):
+        names.append(tmp_path / f"board-{i}.png")
+        names[-1].write_bytes(_core.encode_png(view))
+    out = tmp_path / "lens.json"
+    result = run(cli, "calibrate", "--chessboard", "9x6", "--square", "0.025", *map(str, names), "-o", str(out))
+    assert result.returncode == 0, result.stderr
+    assert "from 8 of 8 views of a 9x6 chessboard" in result.stdout
+    assert "RMS reprojection error" in result.stdout
+    assert json.loads(out.read_text())["camera_matrix"][0][0] == pytest.approx(1200.0, rel=0.01)
+    bad = run(cli, "calibrate", "--chessboard", "9by6", "--square", "0.025", *map(str, names), "-o", str(tmp_path / "x.json"))
+    assert bad.returncode == 2 and "--chessboard must be COLSxROWS" in bad.stderr and "'9by6'" in bad.stderr
+    assert not (tmp_path / "x.json").exists()
