@@ -32,6 +32,10 @@ add_executable(bench_vision bench_vision.cpp)
 target_link_libraries(bench_vision PRIVATE terraclean::vision benchmark::benchmark)
 terraclean_target_defaults(bench_vision)
 
+add_executable(bench_lens_calibration bench_lens_calibration.cpp)
+target_link_libraries(bench_lens_calibration PRIVATE terraclean::vision benchmark::benchmark)
+terraclean_target_defaults(bench_lens_calibration)
+
 add_executable(bench_vision_detect bench_vision_detect.cpp)
 target_link_libraries(bench_vision_detect PRIVATE terraclean::vision benchmark::benchmark)
 terraclean_target_defaults(bench_vision_detect)
