@@ -40,6 +40,7 @@ struct Collected {
   std::vector<std::optional<vision::BoardView>> views;
   std::vector<std::string> names;
   vision::ImageSize image{0, 0};
+  std::size_t frames_read = 0;  ///< From a camera.
 };
 
 Collected views_from_files(const std::vector<std::string>& paths, const vision::Chessboard& board) {
@@ -79,13 +80,11 @@ Collected views_from_camera(const LensCalibrateArguments& args, const vision::Ch
   vision::CaptureSource source(args.camera);
   install_stop_signals();  // Ctrl-C ends the collection; the views so far are calibrated.
   Collected collected;
-  std::size_t read = 0;
   while (collected.views.size() < args.frames && !stop_requested()) {
     const std::optional<vision::Frame> frame = source.next();
     if (!frame) break;
-    ++read;
     const cv::Mat& image = frame->image;
-    if (read == 1) {
+    if (++collected.frames_read == 1) {
       collected.image = {image.cols, image.rows};
     } else if (image.cols != collected.image.width || image.rows != collected.image.height) {
       throw std::invalid_argument("frame " + std::to_string(frame->index) + " of " + args.camera + " is " +
@@ -106,9 +105,6 @@ Collected views_from_camera(const LensCalibrateArguments& args, const vision::Ch
       std::fprintf(stderr, "view %zu of %zu: frame %llu\n", collected.views.size(), args.frames,
                    static_cast<unsigned long long>(frame->index));
     }
-  }
-  if (read == 0) {
-    throw vision::CameraError("no frame could be read from " + args.camera);
   }
   return collected;
 }
@@ -174,6 +170,10 @@ int run_lens_calibration(const LensCalibrateArguments& args) {
   }
   const Collected collected = args.camera.empty() ? views_from_files(args.images, board)
                                                   : views_from_camera(args, board);
+  if (!args.camera.empty() && collected.frames_read == 0) {
+    std::cerr << "terraclean: no frame could be read from " << args.camera << '\n';
+    return kTaskFailed;
+  }
   vision::LensCalibrationOptions options;
   options.k3 = args.k3;
   vision::LensCalibration found;

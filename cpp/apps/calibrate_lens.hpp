@@ -28,8 +28,8 @@ struct LensCalibrateArguments {
 vision::Chessboard parse_chessboard(const std::string& text, double square);
 
 /// Runs the lens calibration: kSuccess, kTaskFailed when too few views show
-/// the board (naming the images without one) or they fix no lens; throws
-/// for bad input (exit 2).
+/// the board (naming the images without one), they fix no lens, or the
+/// camera gives no frame; throws for bad input (exit 2).
 int run_lens_calibration(const LensCalibrateArguments& args);
 
 }  // namespace terraclean::apps

@@ -39,7 +39,8 @@ using Point = std::array<double, 2>;
 /// A small convex polygon in board coordinates [squares].
 class Piece {
  public:
-  static constexpr std::size_t kCapacity = 12;  ///< A quadrilateral cut by a few lines stays far below.
+  /// A convex quadrilateral cut by 4 + 4 lines has at most 12 vertices.
+  static constexpr std::size_t kCapacity = 16;
 
   Piece() = default;
   explicit Piece(const std::array<Point, 4>& corners) : count_(4) {
