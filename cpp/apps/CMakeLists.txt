@@ -1,5 +1,5 @@
-# The native command-line program `terraclean` (ARCHITECTURE.md, "Command-line
-# contract"). pip install puts it on the environment's PATH.
+# The native command-line program `terraclean` (docs/architecture.md, "The
+# command-line contract"). pip install puts it on the environment's PATH.
 add_executable(terraclean_cli
   main.cpp
   exit_codes.cpp

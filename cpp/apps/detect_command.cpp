@@ -1,6 +1,6 @@
 // `terraclean detect IMAGE|--camera SRC --calib FILE [--json]`: the territory,
 // the objects and the robot's pose seen by the overhead camera, in floor
-// coordinates (ARCHITECTURE.md, "Detections").
+// coordinates (docs/formats.md, "Detections").
 
 #include <chrono>
 #include <cstdio>

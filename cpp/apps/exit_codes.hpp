@@ -1,6 +1,6 @@
 #pragma once
-// Exit statuses of `terraclean` (ARCHITECTURE.md, "Exit codes"), and the one
-// place that turns exceptions into them.
+// Exit statuses of `terraclean` (docs/architecture.md, "The command-line
+// contract"), and the one place that turns exceptions into them.
 
 #include <functional>
 

@@ -1,5 +1,5 @@
 // `terraclean`: clear a territory of objects by pushing them out
-// (ARCHITECTURE.md, "Command-line contract").
+// (docs/architecture.md, "The command-line contract").
 
 #include <CLI/CLI.hpp>
 #include <exception>

@@ -1,6 +1,7 @@
 # The overhead camera: pinhole model and calibration, the synthetic camera
 # that renders a simulator state, and the detector and tracker that read
-# frames back into floor coordinates (ARCHITECTURE.md, "Layers": cpp/vision).
+# frames back into floor coordinates (docs/architecture.md, "Layers":
+# cpp/vision).
 add_library(terraclean_vision
   src/camera.cpp
   src/camera_renderer.cpp

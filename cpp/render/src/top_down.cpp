@@ -1,7 +1,7 @@
-/// Top-down picture of a scenario (ARCHITECTURE.md, "Scenario"): the floor,
+/// Top-down picture of a scenario (docs/formats.md, "Scenario"): the floor,
 /// the boundary line at its real width outside the territory, the objects
 /// with their ids, the robot with its heading and manoeuvre disc F_MR
-/// (PAPER.md, Definition 1), a title and a scale bar.
+/// (docs/model.md, Definition 2), a title and a scale bar.
 
 #include "terraclean/render/top_down.hpp"
 

@@ -1,4 +1,4 @@
-// The camera calibration file `terraclean-camera` version 1 (ARCHITECTURE.md,
+// The camera calibration file `terraclean-camera` version 1 (docs/formats.md,
 // "Camera calibration"). Reading walks the whole document and reports every
 // problem with the JSON path of the value at fault; unknown keys are errors.
 

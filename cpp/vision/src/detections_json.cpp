@@ -1,5 +1,5 @@
 // Writing the detections format `terraclean-detections` version 1
-// (ARCHITECTURE.md, "Detections").
+// (docs/formats.md, "Detections").
 
 #include "terraclean/vision/detections_json.hpp"
 

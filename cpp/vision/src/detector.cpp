@@ -1,6 +1,6 @@
 // The detector: territory, objects and robot marker in one frame, in floor
-// coordinates through the calibration (ARCHITECTURE.md, "Robot marker" and
-// "Detections").
+// coordinates through the calibration (docs/architecture.md, "The robot
+// marker", and docs/formats.md, "Detections").
 //
 // Per frame it reads the pixels once, inside the territory's bounding box
 // grown by the line and a margin, marking the chromatic pixels against a

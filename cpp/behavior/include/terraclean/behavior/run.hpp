@@ -1,5 +1,5 @@
 #pragma once
-/// The result of a closed-loop run (ARCHITECTURE.md, "Run").
+/// The result of a closed-loop run (docs/formats.md, "Run").
 
 #include <cstddef>
 #include <string>

@@ -1,5 +1,5 @@
 #pragma once
-/// The run file format `terraclean-run` version 1 (ARCHITECTURE.md, "Run").
+/// The run file format `terraclean-run` version 1 (docs/formats.md, "Run").
 
 #include <nlohmann/json.hpp>
 #include <string>

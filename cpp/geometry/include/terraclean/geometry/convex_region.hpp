@@ -1,6 +1,6 @@
 #pragma once
 /// A convex region of the plane, a disc or a convex polygon: the territory A
-/// of the territory-cleaning model (PAPER.md, section "The task").
+/// of the territory-cleaning model (docs/model.md, "The task").
 
 #include <optional>
 #include <vector>

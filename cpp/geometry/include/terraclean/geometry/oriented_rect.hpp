@@ -1,6 +1,6 @@
 #pragma once
-/// An oriented rectangle: a corridor (PAPER.md, Definition 3), a box object,
-/// or the robot's footprint.
+/// An oriented rectangle: a corridor (docs/model.md, Definition 3), a box
+/// object, or the robot's footprint.
 
 #include <array>
 

@@ -1,6 +1,7 @@
 #pragma once
 /// Clearance of a disc swept along a segment: the robot's circumscribed circle
-/// moving along one straight piece of a path (ARCHITECTURE.md, Condition 3).
+/// moving along one straight piece of a path (docs/model.md, "Conditions for
+/// pushing an object out", Condition 3).
 
 #include "terraclean/geometry/convex_region.hpp"
 #include "terraclean/geometry/types.hpp"

@@ -1,6 +1,7 @@
 #pragma once
 /// Basic planar types of terraclean. All lengths are in metres, all angles in
-/// radians counter-clockwise from +x (see ARCHITECTURE.md, "Units and frames").
+/// radians counter-clockwise from +x (see docs/architecture.md, "Units and
+/// frames").
 
 #include <Eigen/Core>
 

@@ -1,5 +1,5 @@
 #pragma once
-/// A plan drawn over its scenario's top-down picture (ARCHITECTURE.md,
+/// A plan drawn over its scenario's top-down picture (docs/formats.md,
 /// "Plan"): for every push in order, its corridor, the start place with F_MR,
 /// the robot's path there, the push arrow to the object's final position and
 /// the push number; the objects left behind, outlined with their reason; and,

@@ -1,5 +1,5 @@
 #pragma once
-/// The scenario file format `terraclean-scenario` version 1 (ARCHITECTURE.md,
+/// The scenario file format `terraclean-scenario` version 1 (docs/formats.md,
 /// "Scenario"): reading with complete validation, and canonical writing.
 
 #include <nlohmann/json.hpp>

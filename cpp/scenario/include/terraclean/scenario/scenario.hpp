@@ -1,6 +1,6 @@
 #pragma once
 /// The scenario model: territory, robot and objects of one cleaning task
-/// (ARCHITECTURE.md, "Scenario"). Plain data; see validate.hpp for the rules
+/// (docs/formats.md, "Scenario"). Plain data; see validate.hpp for the rules
 /// and json.hpp for the file format.
 
 #include <string>
@@ -29,7 +29,7 @@ struct Footprint {
 /// A differential-drive robot. Defaults describe a small Kegelring robot.
 struct Robot {
   Pose pose;                       ///< Required in files.
-  double maneuver_radius = 0.11;   ///< R_MR [m] (PAPER.md, Definition 1). Required in files.
+  double maneuver_radius = 0.11;   ///< R_MR [m] (docs/model.md, Definition 1). Required in files.
   Footprint footprint;             ///< Body rectangle; its circumradius must be <= R_MR.
   double max_speed = 0.35;         ///< Wheel speed limit [m/s].
   double max_angular_speed = 4.0;  ///< Turn rate limit [rad/s].
@@ -46,7 +46,7 @@ struct Robot {
 
 enum class ObjectShape { circle, box };
 
-/// An object to push out (PAPER.md: O_i = (x_i, y_i, r_i)).
+/// An object to push out (docs/model.md, "The task": O_i = (x_i, y_i, r_i)).
 struct Object {
   std::string id;              ///< Unique within the scenario.
   Vec2 position{0.0, 0.0};     ///< Centre [m].

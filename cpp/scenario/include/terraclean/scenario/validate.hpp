@@ -1,5 +1,5 @@
 #pragma once
-/// The scenario rules of ARCHITECTURE.md ("Validation"), checked on the model.
+/// The scenario rules (docs/formats.md, "Scenario"), checked on the model.
 /// The JSON reader adds the rules that only a file can break (types, unknown
 /// keys, format and version).
 

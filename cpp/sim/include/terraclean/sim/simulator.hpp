@@ -1,7 +1,7 @@
 #pragma once
 /// A top-down Box2D world of one scenario: objects sliding on a floor with
 /// friction, and a differential-drive robot with a flat front bumper that
-/// pushes them (ARCHITECTURE.md, "Layers": cpp/sim). Knows nothing of the
+/// pushes them (docs/architecture.md, "Layers": cpp/sim). Knows nothing of the
 /// planner or the controller.
 
 #include <cstddef>

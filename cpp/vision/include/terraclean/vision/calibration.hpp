@@ -1,5 +1,5 @@
 #pragma once
-/// The camera calibration file `terraclean-camera` version 1 (ARCHITECTURE.md,
+/// The camera calibration file `terraclean-camera` version 1 (docs/formats.md,
 /// "Camera calibration"): the homography from pixels to the floor, with
 /// optional intrinsics and distortion applied first to undistort.
 

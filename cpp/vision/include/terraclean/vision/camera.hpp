@@ -1,7 +1,7 @@
 #pragma once
 /// A pinhole camera above the floor: intrinsics, OpenCV's five-coefficient
 /// radial/tangential distortion, and a pose, with the floor-plane homography
-/// derived from them (ARCHITECTURE.md, "Camera calibration").
+/// derived from them (docs/vision.md, "The camera").
 ///
 /// Frames: the floor is the world plane z = 0 with x right and y up (z up,
 /// right-handed). The camera frame is OpenCV's: x along the image's u axis,

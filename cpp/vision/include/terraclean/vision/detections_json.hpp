@@ -1,5 +1,5 @@
 #pragma once
-/// The detections format `terraclean-detections` version 1 (ARCHITECTURE.md,
+/// The detections format `terraclean-detections` version 1 (docs/formats.md,
 /// "Detections"): one frame's territory, tracked objects and robot, in floor
 /// coordinates [m].
 
