@@ -67,7 +67,7 @@ PushSetup make_setup(const PushCase& c) {
   const Vec2 centre(0.1, -0.05);
   const double radius = 0.035;
   s.task = {centre, u, radius, 0.3};
-  // The start place S = c - u (r + R_MR) (PAPER.md, Definition 6).
+  // The start place S = c - u (r + R_MR) (docs/model.md, Definition 6).
   s.robot.pose = {centre - (radius + s.robot.maneuver_radius) * u + c.robot_offset * n,
                   c.axis_angle + c.heading_error};
   s.object.position = centre + c.object_offset * n;

@@ -1,4 +1,4 @@
-// Corridors and start places (PAPER.md, Definitions 3, 4, 6).
+// Corridors and start places (docs/model.md, Definitions 3, 4, 6).
 
 #include <gtest/gtest.h>
 

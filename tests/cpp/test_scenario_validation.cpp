@@ -1,5 +1,6 @@
-// Every validation rule of ARCHITECTURE.md, each with a failing case (one
-// change to a valid scenario) that names the JSON path, the rule and the value.
+// Every validation rule of the scenario format (docs/formats.md, "Scenario"),
+// each with a failing case (one change to a valid scenario) that names the
+// JSON path, the rule and the value.
 
 #include <gtest/gtest.h>
 

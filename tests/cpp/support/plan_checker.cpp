@@ -32,7 +32,7 @@ using checker::wrap_angle;
 using Json = nlohmann::json;
 using Messages = std::vector<std::string>;
 
-// Tolerances of the plan contract (ARCHITECTURE.md, "Plan").
+// Tolerances of the plan contract (docs/formats.md, "Plan").
 constexpr double kContactTolerance = 1e-9;  ///< Overlap allowed between bodies, and with the boundary [m].
 constexpr double kWidthTolerance = 1e-9;    ///< Corridor width [m].
 constexpr double kLengthTolerance = 1e-6;   ///< Corridor length, minimal-corridor distance [m].

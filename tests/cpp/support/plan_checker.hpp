@@ -1,5 +1,5 @@
 #pragma once
-/// An independent checker of "terraclean-plan" files (ARCHITECTURE.md, "Plan").
+/// An independent checker of "terraclean-plan" files (docs/formats.md, "Plan").
 ///
 /// It replays a plan's pushes against its scenario and checks the paper's
 /// Conditions 1-3 and the plan's other fields in exact geometry. It shares no
