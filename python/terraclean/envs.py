@@ -75,8 +75,8 @@ class TerritoryCleaningEnv(gymnasium.Env):
     ## Description
     The robot of a terraclean scenario drives on a Box2D floor among cans and
     boxes, and must push every object out over the boundary line (the
-    paper's task; see PAPER.md). Physics, motors, planning and rewards run in
-    C++.
+    paper's task; see docs/model.md, "The task"). Physics, motors, planning
+    and rewards run in C++.
 
     ## Action Space
     ``action_mode="velocity"`` (``terraclean/TerritoryCleaning-v0``):

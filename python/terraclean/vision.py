@@ -2,7 +2,8 @@
 frames, and the detector that reads frames back into floor coordinates.
 
 Images are NumPy arrays of shape (H, W, 3), dtype uint8, RGB. Floor
-coordinates are metres, angles radians (ARCHITECTURE.md, "Units and frames").
+coordinates are metres, angles radians (docs/architecture.md,
+"Units and frames").
 
 >>> import terraclean, terraclean.vision as vision
 >>> ring = terraclean.Scenario.load("kegelring")
