@@ -16,10 +16,10 @@ std::string_view description_of(std::string_view name) {
   };
   static constexpr Entry kDescriptions[] = {
       {"bench-push", "10 m x 10 m square arena, 10 boxes 0.5 m across, at least 1.5 m apart (Bench-Push)"},
-      {"fig10", "Example 2: a closed ring of cans, start places inside, robot outside (PAPER.md, Fig. 10)"},
-      {"fig12", "a dense row of cans that encloses nothing, still solvable (PAPER.md, Fig. 12)"},
-      {"fig7", "a minimal corridor blocked by a neighbour, and a start place occupied (PAPER.md, Fig. 7)"},
-      {"fig9", "Example 1: three cans closer than 2 R_MR by the line, left with no start place, and two free cans (PAPER.md, Fig. 9)"},
+      {"fig10", "Example 2: a closed ring of cans, start places inside, robot outside (the paper's Fig. 10)"},
+      {"fig12", "a dense row of cans that encloses nothing, still solvable (the paper's Fig. 12)"},
+      {"fig7", "a minimal corridor blocked by a neighbour, and a start place occupied (the paper's Fig. 7)"},
+      {"fig9", "Example 1: three cans closer than 2 R_MR by the line, left with no start place, and two free cans (the paper's Fig. 9)"},
       {"kegelring", "Kegelring contest ring: 1 m across, 50 mm line, eight cans 70 mm across"},
   };
   for (const Entry& entry : kDescriptions) {
