@@ -88,5 +88,42 @@ TEST(NaivePush, NoObjectOnTheTerritoryGivesNoPush) {
   EXPECT_FALSE(naive_push(World{scenario.territory, scenario.objects}, scenario.robot).push);
 }
 
+TEST(ContactPush, PushesAlongTheGivenHeadingFromItsStartPlace) {
+  const scenario::Scenario scenario = scenario::load_scenario("kegelring");
+  const World world{scenario.territory, scenario.objects};
+  const scenario::Object& object = scenario.objects[2];
+  const double minimal = minimal_corridor_heading(scenario.territory, object.position);
+  const double turn = 0.75;
+  const Push push = contact_push(world, scenario.robot, 2, minimal + turn);
+  EXPECT_EQ(push.object, object.id);
+  EXPECT_EQ(push.kind, PushKind::out);
+  EXPECT_NEAR(std::remainder(push.direction - (minimal + turn), 2.0 * std::numbers::pi), 0.0, 1e-12);
+  EXPECT_NEAR(push.rotation, turn, 1e-12);
+  const Vec2 u{std::cos(push.direction), std::sin(push.direction)};
+  const double back = object.radius + scenario.robot.maneuver_radius;
+  EXPECT_NEAR(push.start.x(), object.position.x() - back * u.x(), 1e-12);
+  EXPECT_NEAR(push.start.y(), object.position.y() - back * u.y(), 1e-12);
+  ASSERT_EQ(push.path.size(), 2u) << "the straight line from the robot";
+  EXPECT_EQ(push.path.front(), scenario.robot.pose.position);
+  EXPECT_EQ(push.path.back(), push.start);
+  EXPECT_THROW(contact_push(world, scenario.robot, scenario.objects.size(), 0.0), std::out_of_range);
+}
+
+TEST(ContactPush, IsTheNaivePushAlongTMin) {
+  const scenario::Scenario scenario = scenario::load_scenario("kegelring");
+  const World world{scenario.territory, scenario.objects};
+  const Decision naive = naive_push(world, scenario.robot);
+  ASSERT_TRUE(naive.push);
+  const Vec2 c = scenario.objects[naive.object_index].position;
+  const Push contact =
+      contact_push(world, scenario.robot, naive.object_index, minimal_corridor_heading(scenario.territory, c));
+  Plan by_contact;
+  by_contact.pushes = {contact};
+  Plan by_naive;
+  by_naive.pushes = {*naive.push};
+  EXPECT_EQ(dump_plan(by_contact), dump_plan(by_naive));
+  EXPECT_NEAR(contact.rotation, 0.0, 1e-12);
+}
+
 }  // namespace
 }  // namespace terraclean::planning

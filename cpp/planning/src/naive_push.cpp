@@ -1,5 +1,10 @@
 #include "terraclean/planning/naive_push.hpp"
 
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+#include <string>
+
 #include "terraclean/planning/corridor.hpp"
 #include "terraclean/planning/kinematic_push.hpp"
 
@@ -25,15 +30,27 @@ Decision naive_push(const World& world, const scenario::Robot& robot) {
   if (!found) {
     return decision;
   }
-  const scenario::Object& object = world.objects[decision.object_index];
+  const Disc disc = world.objects[decision.object_index].disc();
+  Push push = contact_push(world, robot, decision.object_index, minimal_corridor_heading(world.territory, disc.center));
+  ++decision.candidates;
+  decision.push = std::move(push);
+  return decision;
+}
+
+Push contact_push(const World& world, const scenario::Robot& robot, std::size_t index, double heading) {
+  if (index >= world.objects.size()) {
+    throw std::out_of_range("contact push of object index " + std::to_string(index) + " outside the world's " +
+                            std::to_string(world.objects.size()) + " objects");
+  }
+  const scenario::Object& object = world.objects[index];
   const Disc disc = object.disc();
-  const double heading = minimal_corridor_heading(world.territory, disc.center);
   const Vec2 u = geometry::unit_vector(heading);
   Push push;
   push.object = object.id;
-  push.direction = heading;
+  push.direction = std::remainder(heading, 2.0 * std::numbers::pi);
+  push.rotation = std::remainder(heading - minimal_corridor_heading(world.territory, disc.center), 2.0 * std::numbers::pi);
   push.start = start_place(disc, u, robot.maneuver_radius);
-  push.path = {at, push.start};
+  push.path = {robot.pose.position, push.start};
   const auto corridor = corridor_along(world.territory, disc, heading, robot.maneuver_radius);
   push.corridor_width = corridor_width(disc.radius, robot.maneuver_radius);
   push.corridor_length = corridor ? corridor->length : 0.0;
@@ -45,9 +62,7 @@ Decision naive_push(const World& world, const scenario::Robot& robot) {
     push.object_final = disc.center + exit_distance(world.territory, disc, u) * u;
     push.robot_final = push.start;
   }
-  ++decision.candidates;
-  decision.push = std::move(push);
-  return decision;
+  return push;
 }
 
 }  // namespace terraclean::planning

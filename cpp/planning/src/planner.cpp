@@ -184,7 +184,7 @@ class Planner::Session {
     return ids;
   }
 
-  CandidateResult first_of(const CandidateSet& set, bool paths) {
+  CandidateResult first_of(const CandidateSet& set, bool paths, bool quickest) {
     if (set.object_index >= state_.size()) {
       throw std::out_of_range("candidate object index " + std::to_string(set.object_index) +
                               " is outside the world's " + std::to_string(state_.size()) + " objects");
@@ -199,6 +199,9 @@ class Planner::Session {
       return result;
     }
     const double minimal = minimal_corridor_heading(state_.territory(), state_.disc(i).center);
+    if (quickest && set.kind == CandidateKind::out) {
+      return quickest_out(set, minimal);
+    }
     bool any_failure = false;
     for (const double turn : set.rotations) {
       FailureReason failure = FailureReason::no_clear_corridor;
@@ -334,6 +337,44 @@ class Planner::Session {
     return false;
   }
 
+  /// The out or group push of `set` with the least estimated time (the
+  /// straight drive to its start place, the push, less carried_credit per
+  /// carried object) that the robot can reach, with its path.
+  CandidateResult quickest_out(const CandidateSet& set, double minimal) {
+    const std::size_t i = set.object_index;
+    const PushTimeModel& model = config_.extended.time;
+    CandidateResult result;
+    bool any_failure = false;
+    std::vector<std::pair<double, Push>> feasible;
+    for (const double turn : set.rotations) {
+      const double rotation = std::remainder(turn, 2.0 * std::numbers::pi);
+      OutCandidate candidate = examine_push(state_, i, minimal, rotation, config_.extended.group_pushes);
+      if (!candidate.feasible) {
+        result.failure = any_failure ? std::max(result.failure, candidate.failure) : candidate.failure;
+        any_failure = true;
+        continue;
+      }
+      const Push& push = candidate.push;
+      const double time =
+          straight_drive_time(model, state_.heading(), state_.position(), push.start, push.direction) +
+          push_time(model, push, state_.disc(i).radius, state_.pusher().nose) -
+          config_.extended.carried_credit * static_cast<double>(candidate.carried.size());
+      feasible.emplace_back(time, std::move(candidate.push));
+    }
+    std::stable_sort(feasible.begin(), feasible.end(),
+                     [](const auto& a, const auto& b) { return a.first < b.first; });
+    for (auto& [time, push] : feasible) {
+      FailureReason failure = FailureReason::no_path;
+      if (reach(push, failure, true)) {
+        result.push = std::move(push);
+        return result;
+      }
+      result.failure = any_failure ? std::max(result.failure, failure) : failure;
+      any_failure = true;
+    }
+    return result;
+  }
+
   /// An out or group push under the extended planner's conditions
   /// (push_conditions.hpp), then Condition 3.
   std::optional<Push> try_extended_out(std::size_t i, double minimal, double rotation, FailureReason& failure,
@@ -423,7 +464,7 @@ std::vector<CandidateResult> Planner::first_of(const World& world, const scenari
   session_->reset(world, robot);
   std::vector<CandidateResult> results(sets.size());
   for (std::size_t k = 0; k < sets.size(); ++k) {
-    results[k] = session_->first_of(sets[k], options.paths);
+    results[k] = session_->first_of(sets[k], options.paths, options.quickest);
     if (options.stop_at_first && results[k].push) {
       break;
     }

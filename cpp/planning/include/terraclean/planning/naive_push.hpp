@@ -14,4 +14,11 @@ namespace terraclean::planning {
 /// push when no object is on the territory.
 Decision naive_push(const World& world, const scenario::Robot& robot);
 
+/// Object `index` of `world` pushed along `heading` [rad, world frame] from
+/// its start place, reached by the straight line, with none of Conditions
+/// 1-3 checked: the contact push the executive and the macro env make where
+/// no push meets the conditions. Throws std::out_of_range for an index
+/// outside World::objects.
+Push contact_push(const World& world, const scenario::Robot& robot, std::size_t index, double heading);
+
 }  // namespace terraclean::planning

@@ -203,6 +203,11 @@ class Planner {
     bool paths = true;
     /// Stop after the first set that has a push (the rest get no push).
     bool stop_at_first = false;
+    /// With paths, an out set (CandidateKind::out) gives, of its candidates
+    /// that meet the conditions, the one of least estimated time
+    /// (ExtendedConfig::time: the straight drive to its start place, the
+    /// push, less carried_credit per carried object), not the first.
+    bool quickest = false;
   };
 
   /// For each set, the first of its candidates that meets Conditions 1-3, as
