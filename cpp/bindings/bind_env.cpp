@@ -111,6 +111,11 @@ void bind_env(py::module_& m) {
                                return e.config().action_mode == env::ActionMode::macro ? "macro" : "velocity";
                              })
       .def_property_readonly("action_count", &env::Env::action_count)
+      .def_property_readonly("macro_actions",
+                             [](const env::Env& e) {
+                               return e.config().macro_actions == env::MacroActions::extended ? "extended" : "out";
+                             })
+      .def_property_readonly("contact_pushes", [](const env::Env& e) { return e.config().executive.contact_pushes; })
       .def_property_readonly("direction_bins", [](const env::Env& e) { return e.config().direction_bins; })
       .def_property_readonly("object_slots", [](const env::Env& e) { return e.config().object_slots; })
       .def_property_readonly("control_period", [](const env::Env& e) { return e.config().control_period; })
@@ -168,6 +173,7 @@ void bind_env(py::module_& m) {
             info["truncation"] = result.truncation;
             info["pushes_attempted"] = result.pushes_attempted;
             info["pushes_succeeded"] = result.pushes_succeeded;
+            info["contact_pushes"] = result.contact_pushes;
             info["planning_seconds"] = result.planning_seconds;
             info["physics_seconds"] = result.physics_seconds;
             return step_tuple(result, info);
@@ -196,6 +202,25 @@ void bind_env(py::module_& m) {
           "algorithm"_a = 3, "order"_a = "nearest",
           "Macro mode: the paper's model's choice now (or its variant: algorithm 2 searches T_min only; order "
           "'cost' takes the cheapest push), or None when nothing can be pushed.")
+      .def(
+          "policy_action",
+          [](env::Env& e, const std::string& policy) -> py::object {
+            planning::PlannerConfig search;
+            try {
+              search = behavior::policy_config(policy).planner;
+            } catch (const std::invalid_argument& error) {
+              throw py::value_error(std::string("policy: ") + error.what());
+            }
+            if (policy == "naive") {
+              throw py::value_error("policy: naive has no planner; use terraclean.policies.NaiveNearest");
+            }
+            search.check_preconditions = false;
+            const auto action = without_gil([&] { return e.primitive_action(search); });
+            return action ? py::object(py::int_(*action)) : py::object(py::none());
+          },
+          "policy"_a,
+          "Macro mode: the action of the executive's policy `policy` now (primitive, extended, ordered, cost, "
+          "minimal), or None when it would push nothing.")
       .def(
           "present",
           [](const env::Env& e) {
@@ -240,7 +265,7 @@ void bind_env(py::module_& m) {
            }),
            "algorithm"_a = 3, "order"_a = "nearest", "strategy"_a = "primitive", "policy"_a = py::none(),
            "strategy 'naive' is the NaiveNearest baseline (no planner checks). `policy` names one of the "
-           "executive's policies instead (primitive, extended, cost, minimal, naive).")
+           "executive's policies instead (primitive, extended, ordered, cost, minimal, naive).")
       .def("reset", &env::PrimitiveController::reset, "env"_a, py::keep_alive<1, 2>(),
            "Start on env's current episode (after env.reset()).")
       .def(

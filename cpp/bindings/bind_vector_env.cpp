@@ -134,6 +134,7 @@ struct BatchArrays {
   py::array_t<double> path_length;
   py::array_t<std::int64_t> pushes_attempted;
   py::array_t<std::int64_t> pushes_succeeded;
+  py::array_t<std::int64_t> contact_pushes;
   py::array_t<double> planning_seconds;
   py::array_t<double> physics_seconds;
   std::vector<std::string> macro_failures;
@@ -172,6 +173,8 @@ struct BatchArrays {
       pushes_succeeded = py::array_t<std::int64_t>(n);
       outputs.pushes_attempted = {reinterpret_cast<std::uint64_t*>(pushes_attempted.mutable_data()), count};
       outputs.pushes_succeeded = {reinterpret_cast<std::uint64_t*>(pushes_succeeded.mutable_data()), count};
+      contact_pushes = py::array_t<std::int64_t>(n);
+      outputs.contact_pushes = {reinterpret_cast<std::uint64_t*>(contact_pushes.mutable_data()), count};
       planning_seconds = py::array_t<double>(n);
       physics_seconds = py::array_t<double>(n);
       macro_failures.resize(count);
@@ -194,6 +197,7 @@ struct BatchArrays {
     if (macro) {
       info["pushes_attempted"] = pushes_attempted;
       info["pushes_succeeded"] = pushes_succeeded;
+      info["contact_pushes"] = contact_pushes;
       // Object arrays of str, as gymnasium.vector batches a str info.
       const auto strings = [](const std::vector<std::string>& values) {
         py::array array(py::dtype("O"), std::vector<py::ssize_t>{static_cast<py::ssize_t>(values.size())});

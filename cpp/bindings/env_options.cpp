@@ -5,6 +5,7 @@
 #include <string>
 
 #include "conversions.hpp"
+#include "terraclean/behavior/policy.hpp"
 
 namespace terraclean::bindings {
 namespace py = pybind11;
@@ -43,6 +44,15 @@ env::EnvConfig env_config(const py::dict& settings) {
       {"start_position_jitter", number(config.start_position_jitter)},
       {"image_width", pixels(config.image_width)},
       {"image_height", pixels(config.image_height)},
+      {"contact_pushes", count(config.executive.contact_pushes)},
+      {"macro_actions",
+       [&config](const py::handle& v) {
+         const auto kinds = v.cast<std::string>();
+         if (kinds != "out" && kinds != "extended") {
+           throw py::value_error("macro_actions must be 'out' (v0) or 'extended' (v1), got '" + kinds + "'");
+         }
+         config.macro_actions = kinds == "extended" ? env::MacroActions::extended : env::MacroActions::out;
+       }},
       {"action_mode",
        [&config](const py::handle& v) {
          const auto mode = v.cast<std::string>();
@@ -64,6 +74,10 @@ env::EnvConfig env_config(const py::dict& settings) {
       throw py::type_error("environment setting " + key + " has the wrong type, got " +
                            py::repr(value).cast<std::string>());
     }
+  }
+  if (config.macro_actions == env::MacroActions::extended && !settings.contains("contact_pushes")) {
+    // As many as the extended policy may make in a run.
+    config.executive.contact_pushes = behavior::policy_config("extended").contact_pushes;
   }
   return config;
 }

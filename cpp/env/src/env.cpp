@@ -118,6 +118,10 @@ std::vector<float> Env::reset(std::uint64_t seed) {
   pushes_attempted_ = 0;
   pushes_succeeded_ = 0;
   recoveries_ = 0;
+  contacts_ = 0;
+  if (macro_) {
+    macro_->begin_episode();
+  }
   ++version_;
   outside_.assign(scenario_->objects.size(), false);
   for (std::size_t i = 0; i < outside_.size(); ++i) {
@@ -205,6 +209,7 @@ void Env::score(StepResult& result, double elapsed, double outside_time) {
   result.path_length = path_length_;
   result.pushes_attempted = pushes_attempted_;
   result.pushes_succeeded = pushes_succeeded_;
+  result.contact_pushes = contacts_;
   result.observation = observe();
 }
 

@@ -10,6 +10,7 @@
 
 #include "terraclean/behavior/push_skill.hpp"
 #include "terraclean/behavior/sim_link.hpp"
+#include "terraclean/planning/naive_push.hpp"
 #include "terraclean/render/run_picture.hpp"
 
 namespace terraclean::env {
@@ -36,7 +37,10 @@ std::vector<scenario::Object> objects_now(const scenario::Scenario& scenario, co
 }  // namespace
 
 std::size_t Env::action_count() const {
-  return config_.action_mode == ActionMode::macro ? config_.object_slots * config_.direction_bins : 0;
+  if (config_.action_mode != ActionMode::macro) {
+    return 0;
+  }
+  return config_.object_slots * config_.direction_bins * macro_->kinds();
 }
 
 void Env::require_macro(const char* what) const {
@@ -66,10 +70,10 @@ void Env::examine_all() {
   std::vector<planning::CandidateSet> sets;
   std::vector<std::size_t> actions;
   action_sets(sets, actions);
+  std::vector<scenario::Object> objects;
+  scenario::Robot robot;
+  const planning::World world = planning_world(objects, robot);
   if (!sets.empty()) {
-    std::vector<scenario::Object> objects;
-    scenario::Robot robot;
-    const planning::World world = planning_world(objects, robot);
     // Condition 3 from the grid's components: the step finds the path of
     // the push it makes.
     auto results = macro_->planner().first_of(world, robot, sets, {.paths = false, .stop_at_first = false});
@@ -79,22 +83,91 @@ void Env::examine_all() {
     }
   }
   macro_->examined = std::move(examined);
+  if (config_.macro_actions == MacroActions::extended) {
+    examine_extended(world, robot);
+  }
+}
+
+void Env::examine_extended(const planning::World& world, const scenario::Robot& robot) {
+  Macro::Examined& examined = *macro_->examined;
+  const std::size_t bins = macro_->bins();
+  const std::size_t observed = std::min(config_.object_slots, outside_.size());
+  const std::vector<double>& distances = macro_->distances();
+  const double maneuver = scenario_->robot.maneuver_radius;
+  // Relocations, of the objects that no out push can take.
+  std::vector<planning::CandidateSet> sets;
+  std::vector<std::size_t> actions;
+  bool any = false;
+  for (std::size_t slot = 0; slot < observed; ++slot) {
+    if (outside_[slot]) {
+      continue;
+    }
+    const auto out = examined.pushes.begin() + static_cast<std::ptrdiff_t>(macro_->action(slot, 0, 0));
+    const bool pushable = std::any_of(out, out + static_cast<std::ptrdiff_t>(bins), [](const auto& p) { return p.has_value(); });
+    any = any || pushable;
+    for (std::size_t r = 0; r < distances.size(); ++r) {
+      for (std::size_t bin = 0; bin < bins; ++bin) {
+        const std::size_t action = macro_->action(slot, 1 + r, bin);
+        if (pushable) {
+          examined.failures[action] = "object_pushable";
+          continue;
+        }
+        sets.push_back({slot, macro_->relocation_sector(bin), planning::CandidateKind::relocate, distances[r] * maneuver});
+        actions.push_back(action);
+      }
+    }
+  }
+  if (!sets.empty()) {
+    auto results = macro_->planner().first_of(world, robot, sets, {.paths = false, .stop_at_first = false});
+    for (std::size_t k = 0; k < sets.size(); ++k) {
+      any = any || results[k].push.has_value();
+      examined.failures[actions[k]] = results[k].push ? "" : std::string(planning::to_string(results[k].failure));
+      examined.pushes[actions[k]] = std::move(results[k].push);
+    }
+  }
+  // Contact pushes, only where nothing else pushes.
+  for (std::size_t slot = 0; slot < observed; ++slot) {
+    if (outside_[slot]) {
+      continue;
+    }
+    const double minimal = planning::minimal_corridor_heading(world.territory, world.objects[slot].position);
+    for (std::size_t bin = 0; bin < bins; ++bin) {
+      const std::size_t action = macro_->action(slot, macro_->contact_kind(), bin);
+      if (any) {
+        examined.failures[action] = "push_exists";
+      } else if (!contact_allowed()) {
+        examined.failures[action] = "contacts_spent";
+      } else {
+        examined.pushes[action] = planning::contact_push(world, robot, slot, minimal + macro_->bin_centre(bin));
+        examined.failures[action] = "";
+      }
+    }
+  }
+}
+
+bool Env::contact_allowed() const {
+  return config_.macro_actions == MacroActions::extended && contacts_ < config_.executive.contact_pushes;
 }
 
 void Env::action_sets(std::vector<planning::CandidateSet>& sets, std::vector<std::size_t>& actions) const {
   const std::size_t bins = macro_->bins();
   const std::size_t observed = std::min(config_.object_slots, outside_.size());
+  const auto kind = config_.macro_actions == MacroActions::extended ? planning::CandidateKind::out
+                                                                     : planning::CandidateKind::paper_out;
   for (std::size_t slot = 0; slot < observed; ++slot) {
     if (!outside_[slot]) {
       for (std::size_t bin = 0; bin < bins; ++bin) {
-        sets.push_back({slot, macro_->sector(bin)});
-        actions.push_back(slot * bins + bin);
+        sets.push_back({slot, macro_->sector(bin), kind});
+        actions.push_back(macro_->action(slot, 0, bin));
       }
     }
   }
 }
 
 bool Env::any_action_pushes() {
+  if (config_.macro_actions == MacroActions::extended) {
+    examine_all();  // what the next mask and step use
+  }
   if (macro_->examined && macro_->examined->version == version_) {
     const auto& pushes = macro_->examined->pushes;
     return std::any_of(pushes.begin(), pushes.end(), [](const auto& p) { return p.has_value(); });
@@ -135,22 +208,38 @@ StepResult Env::step_macro(std::size_t action) {
     throw std::out_of_range("macro action must be in [0, " + std::to_string(action_count()) + "), got " +
                             std::to_string(action));
   }
-  const std::size_t slot = action / config_.direction_bins;
+  const std::size_t bins = config_.direction_bins;
+  const std::size_t slot = action / (bins * macro_->kinds());
+  const std::size_t kind = (action / bins) % macro_->kinds();
+  const std::size_t bin = action % bins;
+  const bool extended = config_.macro_actions == MacroActions::extended;
+  const bool contact = extended && kind == macro_->contact_kind();
   StepResult result;
   const auto planning_began = Clock::now();
+  if (extended) {
+    examine_all();  // the mask's examination, once per state
+  }
   std::optional<planning::Push> push;
   const bool examined = macro_->examined && macro_->examined->version == version_;
   if (slot >= outside_.size() || outside_[slot]) {
     result.macro_failure = "object_absent";
   } else if (examined && !macro_->examined->pushes[action]) {
     result.macro_failure = macro_->examined->failures[action];  // as the mask said
+  } else if (contact) {
+    push = macro_->examined->pushes[action];
   } else {
-    // The action's push with its path: the first corridor of the sector.
+    // The action's push with its path: the first candidate of the sector.
     std::vector<scenario::Object> objects;
     scenario::Robot robot;
     const planning::World world = planning_world(objects, robot);
-    const planning::CandidateSet set{slot, macro_->sector(action % config_.direction_bins)};
-    auto results = macro_->planner().first_of(world, robot, std::span<const planning::CandidateSet>(&set, 1));
+    planning::CandidateSet set{slot, macro_->sector(bin),
+                               extended ? planning::CandidateKind::out : planning::CandidateKind::paper_out};
+    if (kind > 0) {
+      set = {slot, macro_->relocation_sector(bin), planning::CandidateKind::relocate,
+             macro_->distances()[kind - 1] * scenario_->robot.maneuver_radius};
+    }
+    auto results = macro_->planner().first_of(world, robot, std::span<const planning::CandidateSet>(&set, 1),
+                                              {.paths = true, .stop_at_first = false, .quickest = extended});
     push = std::move(results[0].push);
     result.macro_failure = push ? "" : std::string(planning::to_string(results[0].failure));
   }
@@ -165,10 +254,11 @@ StepResult Env::step_macro(std::size_t action) {
     }
   } else {
     ++pushes_attempted_;
+    contacts_ += contact ? 1 : 0;
     behavior::PushSkill skill(scenario_->robot, config_.executive.skill());
     behavior::SimPerception perception(*simulator_);
     behavior::WorldView view = perception.observe();
-    skill.start(*push, view);
+    skill.start(*push, view, contact);
     for (;;) {
       if (view.time >= scenario_->time_limit - 1e-9) {
         result.macro_failure = "time_limit";
@@ -222,7 +312,7 @@ std::vector<std::uint8_t> Env::action_mask() {
     const std::size_t observed = std::min(config_.object_slots, outside_.size());
     for (std::size_t slot = 0; slot < observed; ++slot) {
       if (!outside_[slot]) {
-        std::fill_n(mask.begin() + static_cast<std::ptrdiff_t>(slot * bins), bins, 1);
+        std::fill_n(mask.begin() + static_cast<std::ptrdiff_t>(macro_->action(slot, 0, 0)), bins, 1);
       }
     }
     if (std::none_of(mask.begin(), mask.end(), [](std::uint8_t f) { return f != 0; })) {
@@ -242,10 +332,35 @@ std::optional<std::size_t> Env::primitive_action(const planning::PlannerConfig& 
   planning::PlannerConfig at_step = search;
   at_step.angle_step = config_.executive.planner.angle_step;  // the sectors' rotations
   const planning::Decision decision = macro_->primitive(at_step).next_push(world, robot);
-  if (!decision.push || decision.object_index >= config_.object_slots) {
+  if (!decision.push) {
+    if (search.algorithm == planning::Algorithm::extended && contact_allowed()) {
+      // As the executive: the nearest object along T_min, by contact.
+      const planning::Decision naive = planning::naive_push(world, robot);
+      if (naive.push && naive.object_index < config_.object_slots) {
+        return macro_->action(naive.object_index, macro_->contact_kind(), 0);
+      }
+    }
     return std::nullopt;
   }
-  return decision.object_index * config_.direction_bins + macro_->bin(decision.push->rotation);
+  if (decision.object_index >= config_.object_slots) {
+    return std::nullopt;
+  }
+  std::size_t kind = 0;
+  if (decision.push->kind == planning::PushKind::relocate) {
+    const std::vector<double>& distances = macro_->distances();
+    if (distances.empty()) {
+      return std::nullopt;  // MacroActions::out has no relocations
+    }
+    const double multiple = decision.push->distance / scenario_->robot.maneuver_radius;
+    std::size_t nearest = 0;
+    for (std::size_t r = 1; r < distances.size(); ++r) {
+      if (std::abs(distances[r] - multiple) < std::abs(distances[nearest] - multiple)) {
+        nearest = r;
+      }
+    }
+    kind = 1 + nearest;
+  }
+  return macro_->action(decision.object_index, kind, macro_->bin(decision.push->rotation));
 }
 
 std::vector<std::uint8_t> Env::image() const {

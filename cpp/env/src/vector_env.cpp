@@ -336,6 +336,7 @@ void VectorEnv::check_outputs(const VectorOutputs& out) const {
   check_size(out.path_length, n, "path_length");
   check_size(out.pushes_attempted, n, "pushes_attempted");
   check_size(out.pushes_succeeded, n, "pushes_succeeded");
+  check_size(out.contact_pushes, n, "contact_pushes");
   check_size(out.physics_steps, n, "physics_steps");
   check_size(out.planning_seconds, n, "planning_seconds");
   check_size(out.physics_seconds, n, "physics_seconds");
@@ -380,6 +381,7 @@ void VectorEnv::reset_one(std::size_t i, std::uint64_t seed, const VectorOutputs
   put(out.path_length, i, 0.0);
   put(out.pushes_attempted, i, std::uint64_t{0});
   put(out.pushes_succeeded, i, std::uint64_t{0});
+  put(out.contact_pushes, i, std::uint64_t{0});
   pending_[i] = 0;
 }
 
@@ -404,6 +406,7 @@ void VectorEnv::write_row(std::size_t i, const StepResult& result, const VectorO
   put(out.path_length, i, result.path_length);
   put(out.pushes_attempted, i, static_cast<std::uint64_t>(result.pushes_attempted));
   put(out.pushes_succeeded, i, static_cast<std::uint64_t>(result.pushes_succeeded));
+  put(out.contact_pushes, i, static_cast<std::uint64_t>(result.contact_pushes));
   pending_[i] = static_cast<std::uint8_t>(result.terminated || result.truncated);
 }
 

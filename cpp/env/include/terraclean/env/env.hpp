@@ -33,6 +33,21 @@ enum class ActionMode {
   macro,     ///< Discrete(K D): push object slot k = a / D along direction bin j = a % D.
 };
 
+/// Macro mode: what the actions push.
+enum class MacroActions {
+  /// TerritoryCleaningMacro-v0: K D actions, out pushes under the paper's
+  /// Conditions 1-3.
+  out,
+  /// TerritoryCleaningMacro-v1: K D (R + 2) actions in R + 2 kinds, action
+  /// a = (slot (R + 2) + kind) D + bin: kind 0 out or group pushes under the
+  /// extended planner's conditions; kinds 1..R relocations by each of the
+  /// planner's relocation_distances (times R_MR), for objects with no out
+  /// push; kind R + 1 contact pushes, with none of the conditions checked,
+  /// only where no other action pushes and at most
+  /// executive.contact_pushes times an episode.
+  extended,
+};
+
 /// Episode settings. Rewards are per event; see Env.
 struct EnvConfig {
   ActionMode action_mode = ActionMode::velocity;
@@ -46,6 +61,8 @@ struct EnvConfig {
   /// D, macro mode: direction bins. Bin j turns the object's minimal
   /// corridor T_min by j * 360 / D degrees counter-clockwise; bin 0 is T_min.
   std::size_t direction_bins = 8;
+  /// Macro mode: which pushes the actions make.
+  MacroActions macro_actions = MacroActions::out;
   /// Macro mode: the planner (corridors, start places, A*) and the push skill.
   behavior::ExecutiveConfig executive;
   /// The start pose each episode gets from its seed: the heading turned by
@@ -80,15 +97,20 @@ struct StepResult {
   double sim_time = 0.0;     ///< [s].
   /// Macro mode: why the macro failed ("" when it succeeded): a condition
   /// that does not hold ("object_absent", "no_clear_corridor",
-  /// "start_outside", "start_blocked", "no_path") or how the skill failed
-  /// ("objects_moved", "approach_timeout", "push_failed", "time_limit").
+  /// "start_outside", "start_blocked", "no_path"), why an extended action is
+  /// not open ("object_pushable": a relocation of an object that an out
+  /// push can take; "push_exists": a contact push where another action
+  /// pushes; "contacts_spent": no contact push left this episode), or how
+  /// the skill failed ("objects_moved", "approach_timeout", "push_failed",
+  /// "time_limit").
   std::string macro_failure;
   double planning_seconds = 0.0;  ///< Macro mode: CPU time spent planning this step [s, wall clock].
   double physics_seconds = 0.0;   ///< Macro mode: time spent in control and physics this step [s, wall clock].
   std::size_t physics_steps = 0;  ///< Simulator steps taken this step.
   double path_length = 0.0;       ///< Distance the robot's centre travelled this episode so far [m].
   std::size_t pushes_attempted = 0;  ///< Macro mode, this episode so far: macros whose Conditions 1-3 held.
-  std::size_t pushes_succeeded = 0;  ///< Macro mode, this episode so far: those that pushed their object out.
+  std::size_t pushes_succeeded = 0;  ///< Macro mode, this episode so far: those that pushed their object out (or, relocating, to its target).
+  std::size_t contact_pushes = 0;    ///< Macro mode, this episode so far: contact pushes made.
 };
 
 /// Observation (float32, coordinates relative to the territory's bounding-box
@@ -126,7 +148,8 @@ class Env {
   /// reset() must have been called; throws std::logic_error in macro mode.
   StepResult step(double left, double right);
 
-  /// Macro mode: K D actions; 0 in velocity mode.
+  /// Macro mode: K D actions (K D (R + 2) with MacroActions::extended); 0
+  /// in velocity mode.
   std::size_t action_count() const;
   /// Macro mode: pushes object slot action / D along direction bin
   /// action % D: the first corridor of the bin's sector (the rotations
@@ -139,7 +162,15 @@ class Env {
   /// path can start from the robot's place, it backs away (as the
   /// executive does); and when then no action can push, the episode is
   /// truncated with truncation "nothing_pushable". Throws std::out_of_range
-  /// for an action outside [0, K D), std::logic_error in velocity mode.
+  /// for an action outside [0, action_count()), std::logic_error in
+  /// velocity mode. With MacroActions::extended, the kind of the action
+  /// says which push: out or group (of the sector's rotations that meet the
+  /// extended planner's conditions, the one of least estimated time, rather
+  /// than the first), a relocation by its distance along the first heading
+  /// of the bin's sector (the planner's relocation headings nearest
+  /// j * 360 / D degrees) that meets the conditions, or a contact push along
+  /// the bin's centre, T_min turned by j * 360 / D degrees.
+  /// Rewards credit a relocation only through the removals that follow.
   StepResult step_macro(std::size_t action);
   /// Macro mode: K D flags, 1 exactly where step_macro() would push: the
   /// slot's object is on the territory and a corridor of the bin's sector
@@ -153,8 +184,13 @@ class Env {
   /// pushed.
   std::optional<std::size_t> primitive_action();
   /// The same with another algorithm, object order or precondition check:
-  /// the model's variants (`search`'s angle step is the executive's).
-  /// Throws planning::PreconditionError as Planner::next_push does.
+  /// the model's variants (`search`'s angle step is the executive's). With
+  /// the extended algorithm and MacroActions::extended, the action of the
+  /// push's kind (a relocation's nearest distance), or, where it finds no
+  /// push and contact pushes are left, the contact push the executive would
+  /// make (the nearest object along T_min); with MacroActions::out, nullopt
+  /// for a relocation. Throws planning::PreconditionError as
+  /// Planner::next_push does.
   std::optional<std::size_t> primitive_action(const planning::PlannerConfig& search);
 
   /// One flag per object slot: 1 while its object is on the territory.
@@ -190,8 +226,13 @@ class Env {
   void examine_all();
   /// The candidate sets of the actions on present objects, and their actions.
   void action_sets(std::vector<planning::CandidateSet>& sets, std::vector<std::size_t>& actions) const;
+  /// MacroActions::extended: the relocation and contact actions, after the
+  /// out actions are in `examined`.
+  void examine_extended(const planning::World& world, const scenario::Robot& robot);
   /// True if some action would push now (stops at the first).
   bool any_action_pushes();
+  /// MacroActions::extended: a contact push may be made now.
+  bool contact_allowed() const;
   /// Backs away while no path can start from the robot's place.
   void recover(StepResult& result, double& outside_time);
 
@@ -206,6 +247,7 @@ class Env {
   std::size_t pushes_attempted_ = 0;
   std::size_t pushes_succeeded_ = 0;
   int recoveries_ = 0;         // macro mode: back-aways this episode
+  std::size_t contacts_ = 0;   // macro mode: contact pushes this episode
   std::uint64_t version_ = 0;  // changes with every reset and physics step
   std::unique_ptr<Macro> macro_;
 };

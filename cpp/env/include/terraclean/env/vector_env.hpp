@@ -43,6 +43,7 @@ struct VectorOutputs {
   std::span<double> path_length{};           ///< N: StepResult::path_length [m].
   std::span<std::uint64_t> pushes_attempted{};  ///< N, macro mode: StepResult::pushes_attempted.
   std::span<std::uint64_t> pushes_succeeded{};  ///< N, macro mode: StepResult::pushes_succeeded.
+  std::span<std::uint64_t> contact_pushes{};    ///< N, macro mode: StepResult::contact_pushes.
 };
 
 /// N Envs built from one ScenarioSource and EnvConfig, and the threads that
