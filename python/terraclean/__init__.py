@@ -51,6 +51,13 @@ gymnasium.register(
     vector_entry_point="terraclean.vector:TerritoryCleaningVectorEnv",
     kwargs={"action_mode": "macro"},
 )
+# v1: the action space grows by group, relocation and contact pushes; v0's stays, so saved models load.
+gymnasium.register(
+    id="terraclean/TerritoryCleaningMacro-v1",
+    entry_point="terraclean.envs:TerritoryCleaningEnv",
+    vector_entry_point="terraclean.vector:TerritoryCleaningVectorEnv",
+    kwargs={"action_mode": "macro", "macro_actions": "extended"},
+)
 
 from terraclean import envs, policies, vector, vision  # noqa: E402  (they need the registrations above)
 

@@ -102,6 +102,25 @@ class TerritoryCleaningEnv(gymnasium.Env):
     can push, the episode ends (truncated); the mask then allows every
     present object's actions, so that a masked policy always has one.
 
+    ``macro_actions="extended"`` (``terraclean/TerritoryCleaningMacro-v1``):
+    ``Discrete(K * (R + 2) * D)``, 768 by default, with action
+    ``a = (slot * (R + 2) + kind) * D + bin``, beyond the paper's model:
+    - kind 0: an out or group push under the extended planner's conditions
+      (group pushes carry objects out ahead of the pushed one); of the
+      sector's corridors that qualify, the one of least estimated time;
+    - kinds 1 .. R: a relocation of the object by each of the planner's
+      R = 4 distances (1, 2, 3 and 4.5 R_MR), along the first of the
+      planner's 24 relocation headings in the bin's sector that qualifies,
+      leaving the object on the territory; open only for an object that no
+      out push can take;
+    - kind R + 1: a contact push along the bin's centre with no condition
+      checked, open only where no other action pushes, and at most
+      ``contact_pushes`` (default 12) times an episode, as the executive's
+      ``extended`` policy makes them.
+    A relocation earns no reward of its own: it is credited only through the
+    removals it enables. ``info["contact_pushes"]`` counts the contact pushes
+    so far. v0 keeps its action space, so that models saved for it load.
+
     ## Observation Space
     ``observation="vector"``: ``Box(float32)`` of size 6 + 5 K + 4
     (K = ``object_slots``, default 16, so 90), coordinates relative to the
@@ -146,8 +165,9 @@ class TerritoryCleaningEnv(gymnasium.Env):
     ``pushes_succeeded`` (this episode), and ``macro_failure``
     (why a macro did not push: ``""``, ``object_absent``,
     ``no_clear_corridor``, ``start_outside``, ``start_blocked``, ``no_path``,
-    ``objects_moved``, ``approach_timeout``, ``push_failed`` or
-    ``time_limit``). After each macro step, ``env.unwrapped.step_timing``
+    in v1 ``object_pushable``, ``push_exists`` or ``contacts_spent`` (an
+    action of a kind not open now), ``objects_moved``, ``approach_timeout``,
+    ``push_failed`` or ``time_limit``). After each macro step, ``env.unwrapped.step_timing``
     holds its wall-clock ``planning_seconds`` and ``physics_seconds`` (kept
     out of ``info``, which is the same for the same seed and actions).
 

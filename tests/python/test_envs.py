@@ -1,4 +1,4 @@
-"""terraclean/TerritoryCleaning-v0 and TerritoryCleaningMacro-v0: the Gymnasium envs."""
+"""terraclean/TerritoryCleaning-v0, TerritoryCleaningMacro-v0 and -v1: the Gymnasium envs."""
 
 from __future__ import annotations
 
@@ -15,11 +15,13 @@ import terraclean  # noqa: F401  (registers the envs)
 
 ENV_ID = "terraclean/TerritoryCleaning-v0"
 MACRO_ID = "terraclean/TerritoryCleaningMacro-v0"
+MACRO_V1_ID = "terraclean/TerritoryCleaningMacro-v1"
 BOTH = pytest.mark.parametrize("env_id", [ENV_ID, MACRO_ID])
+EVERY = pytest.mark.parametrize("env_id", [ENV_ID, MACRO_ID, MACRO_V1_ID])
 NO_JITTER = {"start_heading_jitter": 0.0, "start_position_jitter": 0.0}
 
 
-@BOTH
+@EVERY
 @pytest.mark.parametrize("observation", ["vector", "image"])
 def test_passes_gymnasiums_env_checker(env_id, observation):
     env = gymnasium.make(env_id, observation=observation, render_mode="rgb_array")
@@ -104,14 +106,15 @@ def test_rgb_frames():
     assert terraclean._core.encode_png(frame)[:4] == b"\x89PNG"
 
 
-@BOTH
+@EVERY
 @pytest.mark.parametrize("observation", ["vector", "image"])
 def test_passes_stable_baselines3s_env_checker(env_id, observation):
     from stable_baselines3.common.env_checker import check_env as sb3_check_env
 
+    env = gymnasium.make(env_id, observation=observation)  # v0's "out of date" notice is not the checker's
     with warnings.catch_warnings():
         warnings.simplefilter("error")
-        sb3_check_env(gymnasium.make(env_id, observation=observation).unwrapped, warn=True)
+        sb3_check_env(env.unwrapped, warn=True)
 
 
 def test_ppo_trains_end_to_end():
@@ -156,6 +159,72 @@ def test_macro_action_space_is_slots_times_bins():
     mask = env.unwrapped.action_masks()
     assert mask.dtype == np.bool_ and mask.shape == (60,)
     assert mask[:8 * 6].any() and not mask[8 * 6:].any()  # Kegelring has 8 cans
+
+
+def test_macro_v1_has_every_kind_of_push_and_v0_keeps_its_space():
+    v1 = gymnasium.make(MACRO_V1_ID)
+    assert v1.action_space == gymnasium.spaces.Discrete(16 * 6 * 8)  # out, 4 relocation distances, contact
+    assert v1.unwrapped._core.macro_actions == "extended" and v1.unwrapped._core.contact_pushes == 12
+    v1.reset(seed=0)
+    mask = v1.unwrapped.action_masks().reshape(16, 6, 8)
+    assert mask[:8, 0].any(axis=1).all(), "every Kegelring can has an out push"
+    assert not mask[:8, 1:].any(), "no relocation or contact push where out pushes exist"
+    assert not mask[8:].any()
+    _, _, _, _, info = v1.step(int(np.flatnonzero(mask.reshape(-1))[0]))
+    assert info["macro_failure"] == "" and info["removed"] == 1 and info["contact_pushes"] == 0
+    _, _, _, _, info = v1.step((1 * 6 + 5) * 8)  # a contact push of slot 1 while out pushes exist
+    assert info["macro_failure"] == "push_exists"
+    v0 = gymnasium.make(MACRO_ID)
+    assert v0.action_space == gymnasium.spaces.Discrete(16 * 8)
+    assert v0.unwrapped._core.macro_actions == "out"
+
+
+def test_macro_v1_opens_the_papers_closed_ring():
+    # Example 2: v0 has nothing to push; v1's extended actions clear it.
+    v0 = gymnasium.make(MACRO_ID, scenario="fig10")
+    v0.reset(seed=0)
+    assert v0.step(0)[4]["truncation"] == "nothing_pushable"
+    env = gymnasium.make(MACRO_V1_ID, scenario="fig10")
+    env.reset(seed=0)
+    for _ in range(60):
+        action = env.unwrapped._core.policy_action("extended")
+        assert action is not None and env.unwrapped.action_masks()[action]
+        _, _, terminated, truncated, info = env.step(action)
+        assert info["macro_failure"] == ""
+        if terminated or truncated:
+            break
+    assert terminated and info["removed"] == len(env.unwrapped.scenario.objects)
+
+
+def test_macro_v1_same_seed_same_observations():
+    def rollout(seed):
+        env = gymnasium.make(MACRO_V1_ID, scenario="fig9")
+        observation, _ = env.reset(seed=seed)
+        observations = [observation]
+        for _ in range(30):
+            action = env.unwrapped._core.policy_action("extended")
+            if action is None:
+                break
+            observation, _, terminated, truncated, _ = env.step(action)
+            observations.append(observation)
+            if terminated or truncated:
+                break
+        return np.stack(observations)
+
+    first = rollout(4)
+    assert np.array_equal(first, rollout(4))
+    assert not np.array_equal(first, rollout(5))
+
+
+def test_macro_v1_settings_are_checked():
+    with pytest.raises(ValueError, match="macro_actions must be 'out'.*got 'relocate'"):
+        gymnasium.make(MACRO_ID, macro_actions="relocate")
+    env = gymnasium.make(MACRO_V1_ID, contact_pushes=0)
+    assert env.unwrapped._core.contact_pushes == 0
+    with pytest.raises(ValueError, match="naive has no planner"):
+        env.unwrapped._core.policy_action("naive")
+    with pytest.raises(ValueError, match="policy"):
+        env.unwrapped._core.policy_action("fastest")
 
 
 def test_macro_info_names_why_a_macro_failed():

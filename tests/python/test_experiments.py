@@ -135,6 +135,22 @@ def test_bad_arguments():
         experiments.evaluate({"idle": ("velocity", lambda env: Idle())}, workers=2, progress=False)
 
 
+def test_scenario_objects_are_studied_by_name_on_workers_too():
+    # A Scenario object goes to worker processes as its JSON text: the same table as serially.
+    ring = terraclean.Scenario.load("fig10")
+    by_workers = experiments.evaluate(["extended-macro"], scenarios=ring, episodes=2, seed=3, workers=2,
+                                      progress=False)
+    serially = experiments.evaluate(["extended-macro"], scenarios=[ring], episodes=2, seed=3, executor="serial",
+                                    progress=False)
+    assert by_workers["scenario"].tolist() == [ring.name] * 2
+    assert (by_workers["outcome"] == "cleared").all(), "the extended policy clears the paper's Example 2"
+    pd.testing.assert_frame_equal(_without_timing(by_workers), _without_timing(serially))
+    with pytest.raises(ValueError, match="given twice"):
+        experiments.evaluate(["primitive"], scenarios=[ring, terraclean.Scenario.load("fig10")], progress=False)
+    with pytest.raises(TypeError, match="terraclean.Scenario"):
+        experiments.evaluate(["primitive"], scenarios=[3.5], progress=False)
+
+
 def test_episode_seeds_are_pinned():
     # Changing the derivation would silently change every published table.
     assert experiments.episode_seed(0, '{"scenario": "kegelring"}', 0) == 355233300

@@ -102,9 +102,24 @@ def test_the_extended_policy_drives_the_velocity_env():
         if terminated or truncated:
             break
     assert terminated, info
+    # In macro mode it needs v1, whose actions hold its relocations and contact pushes.
     macro = gymnasium.make("terraclean/TerritoryCleaningMacro-v0")
-    with pytest.raises(ValueError, match="velocity mode"):
+    with pytest.raises(ValueError, match="needs terraclean/TerritoryCleaningMacro-v1"):
         terraclean.policies.ExtendedPolicy(macro)
+
+
+@pytest.mark.parametrize("name", ["extended-macro", "ordered-macro"])
+def test_the_extended_and_ordered_macro_policies_clear_the_papers_failure_cases(name):
+    for scenario in ("fig9", "fig10"):
+        env = gymnasium.make("terraclean/TerritoryCleaningMacro-v1", scenario=scenario)
+        policy = terraclean.policies.make(name, env)
+        observation, info = env.reset(seed=1)
+        for _ in range(100):
+            observation, _, terminated, truncated, info = env.step(policy.act(observation, info))
+            assert info["macro_failure"] in ("", "objects_moved", "push_failed", "approach_timeout"), info
+            if terminated or truncated:
+                break
+        assert terminated, (scenario, info)
 
 
 def test_the_macro_model_clears_what_the_executive_clears_on_50_layouts():

@@ -259,6 +259,19 @@ def test_macro_mode_matches_gymnasiums_sync_vector_env():
     assert autoresets > 0
 
 
+def test_macro_v1_matches_gymnasiums_sync_vector_env():
+    # Relocations and contact pushes too: the paper's closed ring beside the short rings.
+    layouts = [*SHORT_RINGS, terraclean.Scenario.load("fig10")]
+    _, autoresets = run_both(3, 12, seed=4, scenario=layouts, action_mode="macro", macro_actions="extended")
+    assert autoresets > 0
+    envs = gymnasium.make_vec("terraclean/TerritoryCleaningMacro-v1", num_envs=2, vectorization_mode="vector_entry_point")
+    assert envs.single_action_space == gymnasium.spaces.Discrete(16 * 6 * 8)
+    envs.reset(seed=0)
+    _, _, _, _, info = envs.step(np.flatnonzero(envs.action_masks()[0])[:1].repeat(2))
+    assert info["contact_pushes"].tolist() == [0, 0]
+    envs.close()
+
+
 def test_macro_spaces_masks_and_bad_actions():
     envs = TerritoryCleaningVectorEnv(2, scenario=SHORT_RINGS, action_mode="macro", object_slots=4, direction_bins=6)
     assert envs.single_action_space == gymnasium.spaces.Discrete(24)

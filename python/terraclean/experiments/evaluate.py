@@ -5,11 +5,10 @@ from __future__ import annotations
 import pickle
 from typing import Any, Iterable, Mapping, Union
 
-import gymnasium
 import pandas as pd
 
 from terraclean.experiments import executors
-from terraclean.experiments.runner import ENV_IDS, Chunk, PolicyRef
+from terraclean.experiments.runner import Chunk, PolicyRef
 from terraclean.experiments.scenarios import ScenariosLike, resolve
 from terraclean.policies import registry
 
@@ -71,9 +70,19 @@ def _policy(label: str, value: Any) -> PolicyRef:
         except ValueError as error:  # an unknown name; the message names the known ones
             raise PolicyError(str(error)) from None
         argument = value.split(":", 1)[1] if ":" in value else None
-        return PolicyRef(label=label, action_mode=spec.action_mode, name=value, factory=_SpecFactory(spec, argument))
+        try:
+            settings = tuple(sorted(spec.env_settings(argument).items()))
+        except (OSError, ValueError) as error:  # a missing or broken model file
+            raise PolicyError(f"policy {label!r} cannot be made: {error}") from None
+        return PolicyRef(
+            label=label, action_mode=spec.action_mode, name=value, factory=_SpecFactory(spec, argument),
+            env_kwargs=settings,
+        )
     if isinstance(value, registry.PolicySpec):
-        return PolicyRef(label=label, action_mode=value.action_mode, factory=_SpecFactory(value))
+        return PolicyRef(
+            label=label, action_mode=value.action_mode, factory=_SpecFactory(value),
+            env_kwargs=tuple(sorted(value.env_settings().items())),
+        )
     if isinstance(value, tuple) and len(value) == 2 and callable(value[1]):
         mode, factory = value
         if mode not in _MODES:
@@ -119,7 +128,7 @@ def _probe(refs: list[PolicyRef], scenario) -> None:
     """Makes each policy once, here, so that a missing model file or a wrong
     action mode fails at once rather than in every worker."""
     for ref in refs:
-        env = gymnasium.make(ENV_IDS[ref.action_mode], disable_env_checker=True, **scenario.env_kwargs())
+        env = ref.make_env(scenario)
         try:
             ref.make(env)
         except Exception as error:
@@ -143,7 +152,7 @@ def _picklable(refs: list[PolicyRef], executor: str) -> list[PolicyRef]:
                     f"policy {ref.label!r}: its factory cannot be sent to a worker process ({error}); "
                     "use a module-level function or class, register it by name, or executor='serial'"
                 ) from None
-            ref = PolicyRef(label=ref.label, action_mode=ref.action_mode, name=ref.name)
+            ref = PolicyRef(label=ref.label, action_mode=ref.action_mode, name=ref.name, env_kwargs=ref.env_kwargs)
         sendable.append(ref)
     return sendable
 
@@ -166,9 +175,9 @@ def evaluate(
             name, a ``PolicySpec`` or ``(action_mode, factory(env))``. Each
             runs on the env of its action mode.
         scenarios: a sweep name (``terraclean.experiments.sweeps()``), an
-            example name or scenario path, a dict of ``terraclean.generate``'s
-            arguments (without ``seed``), ``{"scenario": name_or_path}``, or a
-            list of these.
+            example name or scenario path, a ``terraclean.Scenario``, a dict of
+            ``terraclean.generate``'s arguments (without ``seed``),
+            ``{"scenario": name_or_path}``, or a list of these.
         episodes: episodes per policy and scenario.
         seed: the study's seed. Episode ``i`` of a scenario has a seed drawn
             from (seed, the scenario, i): every policy meets the same

@@ -7,6 +7,7 @@ pool and Ray can run ``run_chunk`` in a fresh interpreter.
 from __future__ import annotations
 
 import time
+import warnings
 from dataclasses import dataclass
 from typing import Any, Callable
 
@@ -33,6 +34,16 @@ class PolicyRef:
     action_mode: str                # "velocity" or "macro"
     name: str | None = None         # a registered name ("ppo:model.zip"), made by the registry
     factory: Callable[[gymnasium.Env], Any] | None = None  # or factory(env) -> policy
+    env_kwargs: tuple[tuple[str, Any], ...] = ()  # env settings the policy needs (macro_actions, ...)
+
+    def make_env(self, scenario: ScenarioSpec) -> gymnasium.Env:
+        """The env of the policy's action mode and settings on ``scenario``."""
+        with warnings.catch_warnings():
+            # v0 stays for the policies and saved models made for it: no need to say v1 exists.
+            warnings.filterwarnings("ignore", message=".*is out of date", category=DeprecationWarning)
+            return gymnasium.make(
+                ENV_IDS[self.action_mode], disable_env_checker=True, **dict(self.env_kwargs), **scenario.env_kwargs()
+            )
 
     def make(self, env: gymnasium.Env):
         if self.factory is not None:
@@ -122,9 +133,7 @@ def run_chunk(chunk: Chunk) -> list[dict[str, Any]]:
     starts each episode, so a policy that reseeds there gives the same
     episode whatever chunk it falls in.
     """
-    env = gymnasium.make(
-        ENV_IDS[chunk.policy.action_mode], disable_env_checker=True, **chunk.scenario.env_kwargs()
-    )
+    env = chunk.policy.make_env(chunk.scenario)
     try:
         policy = chunk.policy.make(env)
         return [_episode(env, policy, chunk, episode) for episode in chunk.episodes]

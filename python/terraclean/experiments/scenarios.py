@@ -2,6 +2,7 @@
 
 - a sweep name (``"gap"``; see ``terraclean.experiments.sweeps()``),
 - a built-in example name (``"kegelring"``) or a scenario file's path,
+- a ``terraclean.Scenario`` (sent to workers as its JSON text),
 - a dict of ``terraclean.generate``'s keyword arguments (without ``seed``),
   or ``{"scenario": NAME_OR_PATH}``,
 - or a list of any of these.
@@ -21,7 +22,9 @@ from terraclean.experiments import sweeps as _sweeps
 
 __all__ = ["ScenarioSpec", "resolve", "GENERATOR_ARGUMENTS"]
 
-ScenariosLike = Union[str, "os.PathLike[str]", dict, Iterable[Union[str, "os.PathLike[str]", dict]]]
+ScenariosLike = Union[
+    str, "os.PathLike[str]", dict, "terraclean.Scenario", Iterable[Union[str, "os.PathLike[str]", dict, "terraclean.Scenario"]]
+]
 
 # terraclean.generate's keyword arguments and defaults; the episode gives the seed.
 _SIGNATURE = inspect.signature(terraclean.generate).parameters
@@ -36,11 +39,14 @@ class ScenarioSpec:
     key: str                            # canonical text; episode seeds derive from it
     scenario: str | None = None         # fixed: what Scenario.load takes
     generator: tuple[tuple[str, Any], ...] | None = None  # generated: generate's arguments
+    document: str | None = None         # given: a Scenario's JSON text
 
     def env_kwargs(self) -> dict[str, Any]:
         """The scenario arguments of the env's constructor."""
         if self.generator is not None:
             return {"scenario": None, "generator": dict(self.generator)}
+        if self.document is not None:
+            return {"scenario": terraclean.Scenario.from_json(self.document)}
         return {"scenario": self.scenario}
 
     def columns(self) -> dict[str, Any]:
@@ -115,6 +121,13 @@ def _fixed(name: Any, label: str | None = None) -> ScenarioSpec:
     return ScenarioSpec(label=label, key=json.dumps({"scenario": label}), scenario=target)
 
 
+def _given(scenario: "terraclean.Scenario") -> ScenarioSpec:
+    """A Scenario object, labelled by its name (from which its episode seeds
+    derive), sent to workers as its JSON text."""
+    label = scenario.name or "scenario"
+    return ScenarioSpec(label=label, key=json.dumps({"scenario": label}), document=scenario.to_json())
+
+
 def _generated(arguments: dict[str, Any]) -> ScenarioSpec:
     unknown = sorted(set(arguments) - set(GENERATOR_ARGUMENTS))
     if unknown:
@@ -149,6 +162,8 @@ def _text(value: Any) -> str:
 
 
 def _one(item: Any) -> list[ScenarioSpec]:
+    if isinstance(item, terraclean.Scenario):
+        return [_given(item)]
     if isinstance(item, dict):
         if "scenario" in item:
             extra = set(item) - {"scenario"}
@@ -162,13 +177,15 @@ def _one(item: Any) -> list[ScenarioSpec]:
             return [spec for entry in _sweeps.sweep(text) for spec in _one(entry)]
         return [_fixed(text)]
     raise TypeError(
-        f"a scenario must be a sweep name, an example name, a path or a dict of generator arguments, got {item!r}"
+        "a scenario must be a sweep name, an example name, a path, a terraclean.Scenario or a dict of "
+        f"generator arguments, got {item!r}"
     )
 
 
 def resolve(scenarios: ScenariosLike) -> list[ScenarioSpec]:
     """The ScenarioSpecs of ``scenarios``, in order; duplicates are an error."""
-    items = [scenarios] if isinstance(scenarios, (str, os.PathLike, dict)) else list(scenarios)
+    single = (str, os.PathLike, dict, terraclean.Scenario)
+    items = [scenarios] if isinstance(scenarios, single) else list(scenarios)
     specs = [spec for item in items for spec in _one(item)]
     if not specs:
         raise ValueError("scenarios names no scenario")

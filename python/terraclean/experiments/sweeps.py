@@ -35,6 +35,9 @@ GAP_TERRITORIES = {4: "circle:0.8", 8: "circle:1.2", 10: "circle:1.3"}
 COUNT_OBJECTS = (2, 4, 6, 8, 10, 12, 14, 16)
 
 
+#: The "clutter" sweep: Kegelring-like clutter, 6 to 9 of its cans at random in its 1 m ring.
+CLUTTER_OBJECTS = (6, 7, 8, 9)
+
 #: The "hard" sweep's cans: the Kegelring's, 70 mm across.
 HARD_RADIUS = 0.035
 
@@ -63,6 +66,12 @@ def _gap() -> tuple[dict[str, Any], ...]:
         }
         for count in GAP_COUNTS
         for fraction in GAP_FRACTIONS
+    )
+
+
+def _clutter() -> tuple[dict[str, Any], ...]:
+    return tuple(
+        {"objects": count, "territory": "circle:0.5", "radius": 0.035, "robot_gap": 0.02} for count in CLUTTER_OBJECTS
     )
 
 
@@ -169,6 +178,12 @@ SWEEPS: dict[str, Sweep] = {
             "cans with gaps of 0.25 to 0.85 x 2 R_MR and the robot outside (some with cans inside), and compact "
             "clusters of 6 to 12 cans with gaps of 0.25 to 0.4 x 2 R_MR, some against the line",
             _hard(),
+        ),
+        Sweep(
+            "clutter",
+            "Kegelring-like clutter: 6 to 9 cans 70 mm across at random in the Kegelring's 1 m ring, "
+            "no spacing imposed (the layouts are new every episode)",
+            _clutter(),
         ),
         Sweep(
             "kegelring",

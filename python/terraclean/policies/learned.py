@@ -332,11 +332,21 @@ def _load_for(env: gymnasium.Env, argument: str | None, action_mode: str, name: 
     return load(argument, env=env)
 
 
+def _model_env_kwargs(argument: str | None) -> dict[str, Any]:
+    """The env settings a saved model was trained with, but its action mode
+    (``macro_actions`` says v0 or v1)."""
+    path = str(shipped_model_path()) if argument is None else argument
+    settings = dict(read_metadata(path)["env_kwargs"])
+    settings.pop("action_mode", None)
+    return settings
+
+
 register(
     "ppo",
     "macro",
     lambda env, argument: _load_for(env, argument, "macro", "ppo"),
     "MaskablePPO macro policy shipped with terraclean (docs/learning.md); ppo:PATH loads a saved macro model",
+    env_kwargs=_model_env_kwargs,
 )
 register(
     "ppo-velocity",

@@ -21,16 +21,30 @@ class PolicySpec:
     action_mode: str                                  # "velocity" or "macro"
     factory: Callable[[gymnasium.Env, str | None], Any]  # (env, argument) -> policy
     description: str = ""
+    # argument -> the env settings the policy needs beyond its action mode
+    # (``{"macro_actions": "extended"}`` for TerritoryCleaningMacro-v1); None: none
+    env_kwargs: Callable[[str | None], dict[str, Any]] | None = None
+
+    def env_settings(self, argument: str | None = None) -> dict[str, Any]:
+        """The env settings the policy needs for ``argument``."""
+        return {} if self.env_kwargs is None else dict(self.env_kwargs(argument))
 
 
 _REGISTRY: dict[str, PolicySpec] = {}
 
 
-def register(name: str, action_mode: str, factory: Callable[[gymnasium.Env, str | None], Any], description: str = "") -> None:
-    """Makes ``name`` known; a name registered again is replaced."""
+def register(
+    name: str,
+    action_mode: str,
+    factory: Callable[[gymnasium.Env, str | None], Any],
+    description: str = "",
+    env_kwargs: Callable[[str | None], dict[str, Any]] | None = None,
+) -> None:
+    """Makes ``name`` known; a name registered again is replaced. ``env_kwargs(argument)``
+    gives the env settings the policy needs beyond its action mode."""
     if action_mode not in ("velocity", "macro"):
         raise ValueError(f"action_mode must be 'velocity' or 'macro', got {action_mode!r}")
-    _REGISTRY[name] = PolicySpec(name, action_mode, factory, description)
+    _REGISTRY[name] = PolicySpec(name, action_mode, factory, description, env_kwargs)
 
 
 def spec(name: str) -> PolicySpec:
