@@ -20,6 +20,7 @@ from terraclean.commands import train  # noqa: E402
 from terraclean.policies import learned  # noqa: E402
 
 MACRO = "terraclean/TerritoryCleaningMacro-v0"
+MACRO_V1 = "terraclean/TerritoryCleaningMacro-v1"
 VELOCITY = "terraclean/TerritoryCleaning-v0"
 # Tiny runs: two envs, one rollout of 2 x 16 steps.
 TINY = ["--num-envs", "2", "--n-steps", "16", "--timesteps", "32", "--no-progress"]
@@ -78,6 +79,29 @@ def test_same_seed_same_weights(macro_models):
     a, b, other = (_weights(macro_models[k]) for k in ("a", "b", "other"))
     assert _same(a, b)  # same seed, another thread count
     assert not _same(a, other)
+
+
+def test_cloning_then_tuning_on_v1_is_repeatable(tmp_path):
+    clone = ["--env", "macro-v1", "--distribution", "mixture", "--clone", "ordered", "--clone-episodes", "3",
+             "--clone-epochs", "2", "--seed", "5"]
+    first = _train(tmp_path, "first.zip", *clone)
+    again = _train(tmp_path, "again.zip", *clone, "--threads", "1")
+    assert _same(_weights(first), _weights(again))
+    policy = learned.load(first)
+    assert policy.env_kwargs["macro_actions"] == "extended"
+    cloning = policy.metadata["training"]["cloning"]
+    assert cloning["teacher"] == "ordered" and cloning["episodes"] == 3 and cloning["steps"] > 3
+    assert 0.0 <= cloning["agreement"] <= 1.0
+    assert policy.metadata["action_space"] == 16 * 6 * 8
+    env = gymnasium.make(MACRO_V1, **policy.training_env_kwargs())
+    policy.bind(env)
+    observation, info = env.reset(seed=2)
+    action = policy.act(observation, info)
+    assert env.unwrapped.action_masks()[action]
+    # The cloned policy alone, without reinforcement learning.
+    only = tmp_path / "only.zip"
+    assert train.main(["--timesteps", "0", "--no-progress", "--out", str(only), *clone]) == 0
+    assert learned.load(only).metadata["training"]["timesteps"] == 0
 
 
 def test_ppo_on_macro_acts_without_masks(macro_models):
@@ -148,6 +172,9 @@ def test_load_rejects_other_files(tmp_path):
         (["--timesteps", "10", "--out", "m.zip", "--generator", '{"objects": -1}'], "--generator"),
         (["--timesteps", "10", "--out", "m.zip", "--scenario", "no-such-example"], "--scenario"),
         (["--timesteps", "10", "--out", "m.zip", "--scenario", "kegelring", "--generator", "{}"], "not allowed"),
+        (["--timesteps", "10", "--out", "m.zip", "--clone", "ordered"], "--clone needs --env macro-v1"),
+        (["--timesteps", "10", "--out", "m.zip", "--env", "macro-v1", "--clone", "naive"], "invalid choice"),
+        (["--timesteps", "10", "--out", "m.zip", "--learning-rate", "2"], "--learning-rate must be in (0, 1)"),
     ],
 )
 def test_bad_arguments(arguments, message, tmp_path, monkeypatch, capsys):

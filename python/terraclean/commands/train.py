@@ -55,7 +55,8 @@ __all__ = [
 
 PROG = "python -m terraclean train"
 ALGOS = ("maskable-ppo", "ppo")
-ENVS = ("macro", "velocity")
+ENVS = ("macro", "macro-v1", "velocity")
+DISTRIBUTIONS = ("gap-mix", "mixture")
 POLICIES = ("slots", "mlp")
 # The entry of the model .zip that holds terraclean's record of the model.
 METADATA_ENTRY = "terraclean.json"
@@ -72,6 +73,14 @@ DEFAULT_DISTRIBUTION: dict[str, Any] = {
     "pool": 4096,                  # scenarios in the training pool
     "first_seed": 0,               # generator seeds first_seed, first_seed + 1, ...
 }
+# The "mixture" distribution (--distribution mixture): easy, hard and cluttered layouts together,
+# for TerritoryCleaningMacro-v1: a gap-mix pool, and generator seeds of the named sweeps' scenarios.
+MIXTURE_DISTRIBUTION: dict[str, Any] = {
+    "kind": "mixture",
+    "gap_mix": {k: v for k, v in DEFAULT_DISTRIBUTION.items() if k != "kind"} | {"pool": 1024},
+    "sweeps": {"hard": 48, "clutter": 256},  # sweep -> seeds per scenario of the sweep
+    "first_seed": 0,                          # sweep scenarios' generator seeds first_seed, first_seed + 1, ...
+}
 # Generator seeds from here on are never in a training pool of the default size: held-out scenarios.
 HELD_OUT_FIRST_SEED = 1_000_000
 
@@ -82,6 +91,10 @@ HYPERPARAMETERS = {
     "ppo": {"learning_rate": 3e-4, "n_steps": 256, "batch_size": 256, "n_epochs": 10,
             "gamma": 0.99, "gae_lambda": 0.95, "ent_coef": 0.0, "clip_range": 0.2},
 }
+# After --clone: the reinforcement learning tunes the teacher's choices instead of learning anew.
+CLONED_HYPERPARAMETERS = {"learning_rate": 1e-4, "ent_coef": 0.0, "clip_range": 0.1}
+# The teacher's episodes use reset seeds from here (plus --seed), apart from the training envs' own.
+CLONE_SEED_OFFSET = 10_000_000
 _GOLDEN = 0.6180339887498949
 
 
@@ -145,11 +158,40 @@ def distribution_kwargs(distribution: dict[str, Any], *, held_out: bool = False,
             count or distribution["pool"], first_seed=first, objects=distribution["objects"],
             gap_fraction=distribution["gap_fraction"], maneuver_radius=distribution["maneuver_radius"],
             territory=distribution["territory"])}
+    if kind == "mixture":
+        return {"scenario": mixture_scenarios(distribution, held_out=held_out)}
     if kind == "scenario":
         return {"scenario": distribution["scenario"]}
     if kind == "generator":
         return {"generator": dict(distribution["generator"])}
     raise ValueError(f"unknown training distribution {distribution!r}")
+
+
+def mixture_scenarios(distribution: dict[str, Any], *, held_out: bool = False) -> list:
+    """The scenarios of a "mixture" distribution: its gap-mix pool, then for each
+    sweep each of its generated scenarios at ``seeds`` generator seeds (from
+    ``first_seed``, or ``HELD_OUT_FIRST_SEED`` when ``held_out``; seeds the
+    generator cannot pack are skipped)."""
+    import terraclean
+    from terraclean.experiments import sweep
+
+    gap_mix = dict(distribution["gap_mix"])
+    pool = gap_mix.pop("pool")
+    first = HELD_OUT_FIRST_SEED if held_out else gap_mix.pop("first_seed")
+    gap_mix.pop("first_seed", None)
+    scenarios = gap_mix_scenarios(pool, first_seed=first, **gap_mix)
+    sweep_first = HELD_OUT_FIRST_SEED if held_out else int(distribution["first_seed"])
+    for name, seeds in distribution["sweeps"].items():
+        for arguments in sweep(name):
+            if "scenario" in arguments:
+                scenarios.append(terraclean.Scenario.load(arguments["scenario"]))
+                continue
+            for seed in range(sweep_first, sweep_first + int(seeds)):
+                try:
+                    scenarios.append(terraclean.generate(seed=seed, **arguments))
+                except terraclean.GeneratorError:
+                    continue
+    return scenarios
 
 
 # -- the command ------------------------------------------------------------------
@@ -162,6 +204,16 @@ def _positive_int(text: str) -> int:
         raise argparse.ArgumentTypeError(f"must be a whole number, got {text!r}") from None
     if value < 1:
         raise argparse.ArgumentTypeError(f"must be >= 1, got {value}")
+    return value
+
+
+def _count(text: str) -> int:
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"must be a whole number, got {text!r}") from None
+    if value < 0:
+        raise argparse.ArgumentTypeError(f"must be >= 0, got {value}")
     return value
 
 
@@ -209,9 +261,11 @@ def build_parser() -> argparse.ArgumentParser:
                         help="maskable-ppo (sb3-contrib MaskablePPO, macro env only) or ppo "
                              "(default: maskable-ppo on the macro env, ppo on the velocity env)")
     parser.add_argument("--env", choices=ENVS, default="macro",
-                        help="the action mode: macro (TerritoryCleaningMacro-v0) or velocity (default: %(default)s)")
-    parser.add_argument("--timesteps", type=_positive_int, required=True,
-                        help="env steps to train for (rounded up to whole rollouts)")
+                        help="the env: macro (TerritoryCleaningMacro-v0), macro-v1 (TerritoryCleaningMacro-v1: "
+                             "group, relocation and contact pushes too) or velocity (default: %(default)s)")
+    parser.add_argument("--timesteps", type=_count, required=True,
+                        help="env steps of reinforcement learning (rounded up to whole rollouts); 0 with --clone "
+                             "keeps the cloned policy as it is")
     parser.add_argument("--out", required=True, help="the model file to write (.zip)")
     parser.add_argument("--seed", type=_seed, default=0, help="random seed: the same arguments and seed give the same "
                         "weights (default: %(default)s)")
@@ -229,7 +283,19 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument("--tensorboard", metavar="DIR", default=None,
                         help="write TensorBoard logs under DIR (needs the tensorboard package)")
     parser.add_argument("--no-progress", action="store_true", help="no progress bar")
+    parser.add_argument("--clone", choices=("ordered", "extended"), default=None,
+                        help="first clone this scripted policy's actions (behaviour cloning), then run the "
+                             "reinforcement learning from there (macro-v1 with maskable-ppo only)")
+    parser.add_argument("--clone-episodes", type=_positive_int, default=3000,
+                        help="the teacher's episodes to clone (default: %(default)s)")
+    parser.add_argument("--clone-epochs", type=_positive_int, default=20,
+                        help="passes over the demonstrations (default: %(default)s)")
+    parser.add_argument("--learning-rate", type=float, default=None,
+                        help="the reinforcement learning's learning rate (default: 3e-4, 1e-4 after --clone)")
     episodes = parser.add_mutually_exclusive_group()
+    episodes.add_argument("--distribution", choices=DISTRIBUTIONS, default=None,
+                          help="gap-mix (the default) or mixture: gap-mix, the hard sweep's families and "
+                               "Kegelring-like clutter (docs/learning.md)")
     episodes.add_argument("--scenario", metavar="NAME|PATH", default=None,
                           help="train on one scenario: a built-in example name or a scenario file")
     episodes.add_argument("--generator", metavar="JSON", type=_generator, default=None,
@@ -240,14 +306,21 @@ def build_parser() -> argparse.ArgumentParser:
 
 def _check(parser: argparse.ArgumentParser, args: argparse.Namespace) -> None:
     """Errors that argparse's types cannot see, before anything heavy is imported."""
+    macro = args.env != "velocity"
     if args.algo is None:
-        args.algo = "maskable-ppo" if args.env == "macro" else "ppo"
-    if args.algo == "maskable-ppo" and args.env != "macro":
-        parser.error("--algo maskable-ppo needs --env macro (action masks exist for macro actions only)")
+        args.algo = "maskable-ppo" if macro else "ppo"
+    if args.algo == "maskable-ppo" and not macro:
+        parser.error("--algo maskable-ppo needs --env macro or macro-v1 (action masks exist for macro actions only)")
     if args.policy is None:
-        args.policy = "slots" if args.env == "macro" else "mlp"
-    if args.policy == "slots" and args.env != "macro":
-        parser.error("--policy slots needs --env macro (it gives each object slot its direction logits)")
+        args.policy = "slots" if macro else "mlp"
+    if args.policy == "slots" and not macro:
+        parser.error("--policy slots needs --env macro or macro-v1 (it gives each object slot its logits)")
+    if args.clone is not None and (args.env != "macro-v1" or args.algo != "maskable-ppo"):
+        parser.error("--clone needs --env macro-v1 and --algo maskable-ppo (the teachers' actions are v1's)")
+    if args.timesteps == 0 and args.clone is None:
+        parser.error("--timesteps must be >= 1 (0 only with --clone: the cloned policy as it is)")
+    if args.learning_rate is not None and not (0.0 < args.learning_rate < 1.0):
+        parser.error(f"--learning-rate must be in (0, 1), got {args.learning_rate}")
     out = Path(args.out)
     if out.is_dir():
         parser.error(f"--out {args.out!r} is a directory; give a file name such as model.zip")
@@ -280,10 +353,12 @@ def _distribution(args: argparse.Namespace) -> dict[str, Any]:
         return {"kind": "scenario", "scenario": args.scenario}
     if args.generator is not None:
         return {"kind": "generator", "generator": args.generator}
+    if args.distribution == "mixture":
+        return json.loads(json.dumps(MIXTURE_DISTRIBUTION))
     return dict(DEFAULT_DISTRIBUTION)
 
 
-def _env_kwargs(action_mode: str) -> dict[str, Any]:
+def _env_kwargs(env: str) -> dict[str, Any]:
     """The env settings a model depends on, spelled out (TerritoryCleaningEnv's defaults), so that
     ``gymnasium.make(id, **env_kwargs)`` makes the matching env even if the defaults change."""
     import inspect
@@ -291,9 +366,11 @@ def _env_kwargs(action_mode: str) -> dict[str, Any]:
     from terraclean.envs import TerritoryCleaningEnv
 
     parameters = inspect.signature(TerritoryCleaningEnv.__init__).parameters
-    kwargs = {"action_mode": action_mode, "observation": "vector"}
+    kwargs: dict[str, Any] = {"action_mode": "velocity" if env == "velocity" else "macro", "observation": "vector"}
     for name in ("object_slots", "direction_bins", "control_period"):
         kwargs[name] = parameters[name].default
+    if env == "macro-v1":
+        kwargs["macro_actions"] = "extended"
     return kwargs
 
 
@@ -379,6 +456,11 @@ def train(args: argparse.Namespace) -> dict[str, Any]:
     hyperparameters = dict(HYPERPARAMETERS[args.algo])
     if args.n_steps is not None:
         hyperparameters["n_steps"] = args.n_steps
+    if args.clone is not None:
+        # Tune the cloned policy rather than relearn it: smaller steps, no entropy bonus.
+        hyperparameters.update(CLONED_HYPERPARAMETERS)
+    if args.learning_rate is not None:
+        hyperparameters["learning_rate"] = args.learning_rate
     rollout = hyperparameters["n_steps"] * args.num_envs
     if rollout % hyperparameters["batch_size"] != 0:
         hyperparameters["batch_size"] = rollout if rollout < hyperparameters["batch_size"] else \
@@ -394,8 +476,8 @@ def train(args: argparse.Namespace) -> dict[str, Any]:
     venv = None
     try:
         set_random_seed(args.seed)
-        vector_env = TerritoryCleaningVectorEnv(
-            args.num_envs, num_threads=threads, **distribution_kwargs(distribution), **env_kwargs)
+        episodes = distribution_kwargs(distribution)
+        vector_env = TerritoryCleaningVectorEnv(args.num_envs, num_threads=threads, **episodes, **env_kwargs)
         venv = vector_env.to_sb3()
         vec_normalize = None
         if args.algo == "ppo" and args.env == "velocity":
@@ -416,18 +498,31 @@ def train(args: argparse.Namespace) -> dict[str, Any]:
             policy_kwargs={"net_arch": list(args.net_arch)},
             **hyperparameters,
         )
-        callbacks = [] if args.no_progress else [_progress_callback(args.timesteps)]
-        model.learn(total_timesteps=args.timesteps, callback=callbacks,
-                    tb_log_name=f"{args.algo}-{args.env}", progress_bar=False)
+        cloned = None
+        if args.clone is not None:
+            from terraclean.commands import cloning
+
+            data = cloning.demonstrations(
+                args.clone, args.clone_episodes, env_kwargs={**episodes, **env_kwargs},
+                seed=CLONE_SEED_OFFSET + args.seed, gamma=hyperparameters["gamma"], progress=not args.no_progress)
+            losses = cloning.clone(model.policy, data, epochs=args.clone_epochs, seed=args.seed,
+                                   progress=not args.no_progress)
+            cloned = {"teacher": args.clone, "episodes": data.episodes, "teacher_cleared": data.cleared,
+                      "steps": len(data), "epochs": args.clone_epochs,
+                      **{key: round(float(value), 6) for key, value in losses.items()}}
+        if args.timesteps > 0:
+            callbacks = [] if args.no_progress else [_progress_callback(args.timesteps)]
+            model.learn(total_timesteps=args.timesteps, callback=callbacks,
+                        tb_log_name=f"{args.algo}-{args.env}", progress_bar=False)
         wall_seconds = time.perf_counter() - began
         record = {
             "format": METADATA_FORMAT,
             "version": 1,
             "algo": args.algo,
-            "action_mode": args.env,
+            "action_mode": env_kwargs["action_mode"],
             "env_kwargs": env_kwargs,
             "observation_shape": list(vector_env.single_observation_space.shape),
-            "action_space": (int(vector_env.single_action_space.n) if args.env == "macro"
+            "action_space": (int(vector_env.single_action_space.n) if args.env != "velocity"
                              else list(vector_env.single_action_space.shape)),
             "vec_normalize": _vec_normalize_record(vec_normalize) if vec_normalize is not None else None,
             "training": {
@@ -439,6 +534,7 @@ def train(args: argparse.Namespace) -> dict[str, Any]:
                 "policy": args.policy,
                 "net_arch": list(args.net_arch),
                 "hyperparameters": hyperparameters,
+                "cloning": cloned,
                 "wall_seconds": round(wall_seconds, 1),
                 "terraclean_version": terraclean.__version__,
             },
