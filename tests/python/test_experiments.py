@@ -299,8 +299,8 @@ def test_compare_end_to_end(tmp_path, capsys):
     printed = capsys.readouterr().out
     assert status == 0, printed
     table = pd.read_parquet(out)
-    assert list(table.columns) == list(experiments.COLUMNS)
-    assert len(table) == 2 * len(experiments.sweep("gap"))
+    assert list(table.columns) == ["sweep", *experiments.COLUMNS]
+    assert len(table) == 2 * len(experiments.sweep("gap")) and set(table["sweep"]) == {"gap"}
     assert "primitive-velocity" in printed and "success rate per minimum gap" in printed and "0.250" in printed
     assert sorted(p.name for p in tmp_path.iterdir()) == ["results.parquet", "results.png"]  # no temp files left
     data = picture.read_bytes()
@@ -316,15 +316,43 @@ def test_compare_writes_csv(tmp_path, capsys):
     assert compare.main(["--policies", "primitive", "--sweep", "kegelring", "--episodes", "2", "--out", str(out),
                          "--workers", "1", "--no-progress"]) == 0
     table = pd.read_csv(out)
-    assert list(table.columns) == list(experiments.COLUMNS) and len(table) == 2
+    assert list(table.columns) == ["sweep", *experiments.COLUMNS] and len(table) == 2
     assert "per policy" in capsys.readouterr().out
+
+
+def test_compare_summarises_each_sweep(tmp_path, capsys):
+    pytest.importorskip("matplotlib")
+    out, picture = tmp_path / "results.csv", tmp_path / "results.png"
+    assert compare.main(["--policies", "primitive,extended-macro", "--sweep", "kegelring,fig10", "--episodes", "2",
+                         "--out", str(out), "--plot", str(picture), "--workers", "1", "--no-progress"]) == 0
+    printed = capsys.readouterr().out
+    assert "== sweep kegelring ==" in printed and "== sweep fig10 ==" in printed
+    for column in ("success_low", "mean_time_to_clear", "pushes", "decision_ms_median"):
+        assert column in printed
+    table = pd.read_csv(out)
+    assert table.groupby("sweep").size().to_dict() == {"fig10": 4, "kegelring": 4}
+    from terraclean.experiments import report
+
+    summary = report.summary_by(table, ["sweep", "policy"]).set_index(["sweep", "policy"])
+    assert summary.loc[("fig10", "primitive"), "success_rate"] == 0.0, "the paper's Example 2"
+    assert summary.loc[("fig10", "extended-macro"), "success_rate"] == 1.0
+    assert summary.loc[("kegelring", "primitive"), "pushes"] == 8.0
+    assert picture.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def test_compare_defaults_are_the_studys():
+    arguments = compare.parser().parse_args([])
+    assert arguments.policies == "primitive,extended,ordered,naive,random,ppo"
+    assert arguments.sweep == "gap,hard,kegelring"
 
 
 @pytest.mark.parametrize(
     "argv, message",
     [
         (["--policies", "primitive,no-such-policy"], "unknown policy 'no-such-policy'"),
-        ([], "--policies is required"),
+        (["--policies", " "], "--policies is empty"),
+        (["--policies", "primitive", "--sweep", "gap,gap"], "names a sweep twice"),
+        (["--policies", "primitive", "--sweep", "gap,,hard"], "has an empty name"),
         (["--policies", "primitive", "--sweep", "no-such-sweep"], "unknown scenario 'no-such-sweep'"),
         (["--policies", "primitive", "--episodes", "0"], "--episodes must be >= 1"),
         (["--policies", "primitive", "--episodes", "many"], "invalid int value"),

@@ -1,11 +1,15 @@
-"""``python -m terraclean compare``: policies against each other over a sweep.
+"""``python -m terraclean compare``: policies against each other over sweeps.
 
-    python -m terraclean compare --policies primitive,naive,sweep,ppo --sweep gap \\
-        --episodes 50 --out results.parquet --plot results.png
+    python -m terraclean compare --episodes 50 --out results.parquet --plot results.png
+    python -m terraclean compare --policies primitive,naive,ppo --sweep gap --episodes 50
 
-Runs ``terraclean.experiments.evaluate``, writes its table (one row per
-episode; ``.parquet`` or ``.csv``), prints the success rate and median time
-to clear per policy and per gap fraction, and draws them with ``--plot``.
+Runs ``terraclean.experiments.evaluate`` on each sweep of ``--sweep``
+(default: the paper's model, the policies beyond it, the baselines and the
+shipped model on the gap, hard and kegelring sweeps), writes its table (one
+row per episode, with the ``sweep`` it came from; ``.parquet`` or ``.csv``),
+prints per sweep and policy the success rate with its 95 % Wilson interval,
+the mean and median time to clear, the pushes and the CPU per decision, and
+per gap fraction where a sweep varies it, and draws them with ``--plot``.
 Exit status 0 on success, 2 for bad arguments, 1 when the run fails.
 """
 
@@ -21,6 +25,9 @@ from pathlib import Path
 __all__ = ["main", "parser"]
 
 _TABLE_SUFFIXES = (".parquet", ".csv")
+#: The study's policies and sweeps when none are given.
+DEFAULT_POLICIES = "primitive,extended,ordered,naive,random,ppo"
+DEFAULT_SWEEPS = "gap,hard,kegelring"
 
 
 class _Parser(argparse.ArgumentParser):
@@ -37,10 +44,13 @@ def parser() -> argparse.ArgumentParser:
         description="Run policies over a sweep of scenarios and compare their success rates and times to clear.",
         epilog="Sweeps: --list shows them, and the registered policies.",
     )
-    p.add_argument("--policies", help="comma-separated policy names, e.g. primitive,naive,sweep,ppo or ppo:model.zip")
+    p.add_argument("--policies", default=DEFAULT_POLICIES,
+                   help="comma-separated policy names, e.g. primitive,naive,sweep,ppo or ppo:model.zip "
+                        "(default: %(default)s)")
     p.add_argument(
-        "--sweep", default="gap",
-        help="a named sweep (gap, count, kegelring, ...), a built-in example name or a scenario file (default: gap)",
+        "--sweep", default=DEFAULT_SWEEPS,
+        help="comma-separated named sweeps (gap, hard, clutter, count, kegelring, ...), built-in example names or "
+             "scenario files, each studied and summarised on its own (default: %(default)s)",
     )
     p.add_argument("--episodes", type=int, default=50, help="episodes per policy and scenario (default: 50)")
     p.add_argument("--out", help="the table to write: .parquet or .csv")
@@ -113,8 +123,8 @@ def main(argv: list[str] | None = None) -> int:
         return 0
 
     # Every check before any work: a typo must not cost an hour of episodes.
-    if not args.policies:
-        return _bad("--policies is required, e.g. --policies primitive,naive (--list shows them)")
+    if not args.policies.strip():
+        return _bad("--policies is empty; name them, e.g. --policies primitive,naive (--list shows them)")
     names = [name.strip() for name in args.policies.split(",")]
     if any(not name for name in names):
         return _bad(f"--policies {args.policies!r} has an empty name")
@@ -133,12 +143,18 @@ def main(argv: list[str] | None = None) -> int:
         return _bad(f"--seed must be >= 0, got {args.seed}")
     if args.chunk_size is not None and args.chunk_size < 1:
         return _bad(f"--chunk-size must be >= 1, got {args.chunk_size}")
-    try:
-        experiments.resolve(args.sweep)
-    except (ValueError, TypeError) as error:
-        return _bad(f"--sweep: {error}")
-    except Exception as error:  # a scenario file that does not load
-        return _bad(f"--sweep {args.sweep!r}: {error}")
+    sweeps = [name.strip() for name in args.sweep.split(",")]
+    if any(not name for name in sweeps):
+        return _bad(f"--sweep {args.sweep!r} has an empty name")
+    if len(set(sweeps)) != len(sweeps):
+        return _bad(f"--sweep {args.sweep!r} names a sweep twice")
+    for name in sweeps:
+        try:
+            experiments.resolve(name)
+        except (ValueError, TypeError) as error:
+            return _bad(f"--sweep: {error}")
+        except Exception as error:  # a scenario file that does not load
+            return _bad(f"--sweep {name!r}: {error}")
     if args.out:
         problem = _check_output(args.out, "--out", _TABLE_SUFFIXES)
         if problem:
@@ -154,18 +170,27 @@ def main(argv: list[str] | None = None) -> int:
     if args.executor == "ray" and importlib.util.find_spec("ray") is None:
         return _bad('--executor ray needs Ray: pip install "terraclean[ray]"')
 
+    import pandas as pd
+
     start = time.perf_counter()
     try:
-        table = experiments.evaluate(
-            names,
-            scenarios=args.sweep,
-            episodes=args.episodes,
-            seed=args.seed,
-            workers=args.workers,
-            executor=args.executor,
-            progress=not args.no_progress,
-            chunk_size=args.chunk_size,
-        )
+        tables = []
+        for name in sweeps:
+            if not args.no_progress and len(sweeps) > 1:
+                print(f"sweep {name}:", file=sys.stderr)
+            table = experiments.evaluate(
+                names,
+                scenarios=name,
+                episodes=args.episodes,
+                seed=args.seed,
+                workers=args.workers,
+                executor=args.executor,
+                progress=not args.no_progress,
+                chunk_size=args.chunk_size,
+            )
+            table.insert(0, "sweep", name)
+            tables.append(table)
+        table = pd.concat(tables, ignore_index=True)
     except experiments.PolicyError as error:  # e.g. ppo:model.zip where there is no such file
         return _bad(f"--policies: {error}")
     except KeyboardInterrupt:
@@ -182,7 +207,8 @@ def main(argv: list[str] | None = None) -> int:
         _write_table(table, args.out)
         print(f"table: {args.out}")
     if args.plot:
-        report.plot(table, args.plot, title=f"{', '.join(names)} on {args.sweep} ({args.episodes} episodes each)")
+        report.plot(table, args.plot,
+                    title=f"{', '.join(names)} on {', '.join(sweeps)} ({args.episodes} episodes per scenario)")
         print(f"figure: {args.plot}")
     return 0
 

@@ -10,7 +10,7 @@ from typing import Iterable
 import numpy as np
 import pandas as pd
 
-__all__ = ["wilson_interval", "x_axis", "summary", "summary_by", "format_summary", "plot"]
+__all__ = ["wilson_interval", "x_axis", "summary", "summary_by", "format_summary", "plot", "SUMMARY_COLUMNS"]
 
 _Z95 = 1.959963984540054
 
@@ -46,17 +46,21 @@ def _group(frame: pd.DataFrame) -> dict[str, float]:
     k = int(cleared.sum())
     low, high = wilson_interval(k, n)
     times = frame.loc[cleared, "sim_time"]
+    pushes = pd.to_numeric(frame["pushes_attempted"], errors="coerce")
     return {
         "episodes": n,
         "cleared": k,
         "success_rate": k / n if n else math.nan,
         "success_low": low,
         "success_high": high,
+        "mean_time_to_clear": float(times.mean()) if k else math.nan,
         "median_time_to_clear": float(times.median()) if k else math.nan,
         "time_q25": float(times.quantile(0.25)) if k else math.nan,
         "time_q75": float(times.quantile(0.75)) if k else math.nan,
         "removed_fraction": float(frame["removed_fraction"].mean()),
+        "pushes": float(pushes.mean()) if pushes.notna().any() else math.nan,
         "decision_ms_per_step": 1e3 * float(frame["decision_cpu_time"].mean()),
+        "decision_ms_median": 1e3 * float(frame["decision_cpu_time"].median()),
     }
 
 
@@ -77,13 +81,26 @@ def summary(table: pd.DataFrame) -> pd.DataFrame:
     return summary_by(table, ["policy"])
 
 
+#: The per-policy summary's columns, as format_summary prints them.
+SUMMARY_COLUMNS = ("policy", "episodes", "success_rate", "success_low", "success_high", "mean_time_to_clear",
+                   "median_time_to_clear", "pushes", "removed_fraction", "decision_ms_median")
+
+
 def format_summary(table: pd.DataFrame) -> str:
-    """The summary as text: per policy, and per value of the x axis."""
+    """The summary as text: per sweep (where the table has a ``sweep``
+    column), per policy, and per value of the x axis."""
+    if "sweep" in table and table["sweep"].nunique() > 1:
+        return "\n\n".join(
+            f"== sweep {name} ==\n" + format_summary(frame.drop(columns="sweep"))
+            for name, frame in table.groupby("sweep", sort=False)
+        )
     lines = []
     per_policy = summary(table)
-    shown = per_policy[["policy", "episodes", "success_rate", "success_low", "success_high",
-                        "median_time_to_clear", "removed_fraction", "decision_ms_per_step"]]
-    lines.append("per policy (success: cleared episodes, 95 % Wilson interval; time: median sim time of cleared ones [s])")
+    shown = per_policy[list(SUMMARY_COLUMNS)]
+    lines.append(
+        "per policy (success: cleared episodes, 95 % Wilson interval; time: sim time of cleared ones [s]; "
+        "pushes: mean per episode; decision: median CPU per step [ms])"
+    )
     lines.append(_text(shown))
     axis = x_axis(table)
     if axis is not None:
@@ -104,15 +121,37 @@ def _text(frame: pd.DataFrame) -> str:
 def plot(table: pd.DataFrame, path: str | os.PathLike, title: str | None = None) -> None:
     """Two panels: success rate (95 % Wilson intervals) and time to clear
     (median, interquartile bars) against the gap fraction (or the object
-    count, or per policy), one line per policy. Written atomically."""
+    count, or per policy), one line per policy; a row of them per sweep
+    where the table has a ``sweep`` column. Written atomically."""
     from matplotlib.backends.backend_agg import FigureCanvasAgg
     from matplotlib.figure import Figure
 
+    if "sweep" in table and table["sweep"].nunique() > 1:
+        parts = [(name, frame.drop(columns="sweep")) for name, frame in table.groupby("sweep", sort=False)]
+    else:
+        parts = [(None, table)]
+    figure = Figure(figsize=(11, 4.4 * len(parts)), layout="constrained")
+    FigureCanvasAgg(figure)
+    rows = figure.subplots(len(parts), 2, squeeze=False)
+    for (name, part), (success_axes, time_axes) in zip(parts, rows):
+        _plot_row(part, success_axes, time_axes)
+        if name is not None:
+            success_axes.set_title(f"sweep {name}", loc="left")
+    episodes = table.groupby(["policy", "scenario"]).size()
+    figure.suptitle(title or f"{len(table)} episodes, {int(episodes.median())} per policy and scenario")
+    target = Path(path)
+    temporary = target.with_name(f".{target.name}.{os.getpid()}.tmp")
+    try:
+        figure.savefig(temporary, format=target.suffix.lstrip(".").lower() or "png", dpi=120)
+        os.replace(temporary, target)
+    finally:
+        temporary.unlink(missing_ok=True)
+
+
+def _plot_row(table: pd.DataFrame, success_axes, time_axes) -> None:
+    """One sweep's two panels."""
     axis = x_axis(table)
     policies = list(dict.fromkeys(table["policy"]))
-    figure = Figure(figsize=(11, 4.4), layout="constrained")
-    FigureCanvasAgg(figure)
-    success_axes, time_axes = figure.subplots(1, 2)
     if axis is None:
         per_x = summary(table).assign(_x=range(len(policies)))
         xs = per_x["_x"].to_numpy(dtype=float)
@@ -151,12 +190,3 @@ def plot(table: pd.DataFrame, path: str | os.PathLike, title: str | None = None)
             if axis == "gap_fraction":
                 axes.axvline(1.0, color="grey", linestyle=":", linewidth=1)
     success_axes.legend(loc="lower right", fontsize="small")
-    episodes = table.groupby(["policy", "scenario"]).size()
-    figure.suptitle(title or f"{len(table)} episodes, {int(episodes.median())} per policy and scenario")
-    target = Path(path)
-    temporary = target.with_name(f".{target.name}.{os.getpid()}.tmp")
-    try:
-        figure.savefig(temporary, format=target.suffix.lstrip(".").lower() or "png", dpi=120)
-        os.replace(temporary, target)
-    finally:
-        temporary.unlink(missing_ok=True)
