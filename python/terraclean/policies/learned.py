@@ -139,15 +139,27 @@ class LearnedPolicy:
         return np.clip(scaled, -self._clip_obs, self._clip_obs).astype(np.float32)
 
     def act(self, observation: Any, info: dict[str, Any] | None = None):
-        """The model's deterministic action: an ``np.int64`` (macro) or wheel speeds (velocity)."""
+        """The model's deterministic action: an ``np.int64`` (macro) or wheel speeds (velocity).
+
+        The forward pass runs on one torch thread: for one observation, more
+        threads only wait for each other (on a busy 2-core machine, 30 ms a
+        decision against 1 ms). The caller's thread count is restored."""
+        import torch
+
         observation = self.normalize(observation)
-        if self.masked:
-            if self._env is None:
-                raise RuntimeError("a MaskablePPO policy needs its env's action masks: call policy.bind(env) first")
-            masks = self._env.action_masks()
-            action, _ = self.model.predict(observation, deterministic=True, action_masks=masks)
-        else:
-            action, _ = self.model.predict(observation, deterministic=True)
+        threads = torch.get_num_threads()
+        torch.set_num_threads(1)
+        try:
+            if self.masked:
+                if self._env is None:
+                    raise RuntimeError(
+                        "a MaskablePPO policy needs its env's action masks: call policy.bind(env) first")
+                masks = self._env.action_masks()
+                action, _ = self.model.predict(observation, deterministic=True, action_masks=masks)
+            else:
+                action, _ = self.model.predict(observation, deterministic=True)
+        finally:
+            torch.set_num_threads(threads)
         if self.action_mode == "macro":
             return np.int64(action)
         return np.asarray(action, dtype=np.float32)
