@@ -149,7 +149,9 @@ def distribution_kwargs(distribution: dict[str, Any], *, held_out: bool = False,
     """The env keyword arguments (``scenario=`` or ``generator=``) for a recorded training distribution.
 
     ``held_out=True`` gives gap-mix scenarios from ``HELD_OUT_FIRST_SEED`` on
-    (``count`` of them, default the pool size), never in the training pool.
+    (``count`` of them, default the pool size), never in the training pool;
+    for a mixture, its parts from those seeds (``count`` of them, spread
+    evenly over the parts, default all).
     """
     kind = distribution.get("kind")
     if kind == "gap-mix":
@@ -159,7 +161,10 @@ def distribution_kwargs(distribution: dict[str, Any], *, held_out: bool = False,
             gap_fraction=distribution["gap_fraction"], maneuver_radius=distribution["maneuver_radius"],
             territory=distribution["territory"])}
     if kind == "mixture":
-        return {"scenario": mixture_scenarios(distribution, held_out=held_out)}
+        scenarios = mixture_scenarios(distribution, held_out=held_out)
+        if count is not None and count < len(scenarios):
+            scenarios = [scenarios[i * len(scenarios) // count] for i in range(count)]
+        return {"scenario": scenarios}
     if kind == "scenario":
         return {"scenario": distribution["scenario"]}
     if kind == "generator":
