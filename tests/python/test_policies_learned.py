@@ -83,14 +83,16 @@ def test_same_seed_same_weights(macro_models):
 
 def test_cloning_then_tuning_on_v1_is_repeatable(tmp_path):
     clone = ["--env", "macro-v1", "--distribution", "mixture", "--clone", "ordered", "--clone-episodes", "3",
-             "--clone-epochs", "2", "--seed", "5"]
+             "--clone-epochs", "2", "--dagger", "1", "--policy", "relations", "--seed", "5"]
     first = _train(tmp_path, "first.zip", *clone)
     again = _train(tmp_path, "again.zip", *clone, "--threads", "1")
     assert _same(_weights(first), _weights(again))
     policy = learned.load(first)
     assert policy.env_kwargs["macro_actions"] == "extended"
     cloning = policy.metadata["training"]["cloning"]
-    assert cloning["teacher"] == "ordered" and cloning["episodes"] == 3 and cloning["steps"] > 3
+    assert cloning["teacher"] == "ordered" and cloning["episodes"] == 3 + 1 and cloning["steps"] > 3
+    assert len(cloning["dagger"]) == 1 and cloning["dagger"][0]["episodes"] == 1
+    assert type(policy.model.policy).__name__ == "MaskableRelationSlotPolicy"
     assert 0.0 <= cloning["agreement"] <= 1.0
     assert policy.metadata["action_space"] == 16 * 6 * 8
     env = gymnasium.make(MACRO_V1, **policy.training_env_kwargs())
@@ -173,6 +175,8 @@ def test_load_rejects_other_files(tmp_path):
         (["--timesteps", "10", "--out", "m.zip", "--scenario", "no-such-example"], "--scenario"),
         (["--timesteps", "10", "--out", "m.zip", "--scenario", "kegelring", "--generator", "{}"], "not allowed"),
         (["--timesteps", "10", "--out", "m.zip", "--clone", "ordered"], "--clone needs --env macro-v1"),
+        (["--timesteps", "10", "--out", "m.zip", "--env", "macro-v1", "--dagger", "1"], "--dagger needs --clone"),
+        (["--timesteps", "10", "--out", "m.zip", "--env", "velocity", "--policy", "relations"], "--policy relations"),
         (["--timesteps", "10", "--out", "m.zip", "--env", "macro-v1", "--clone", "naive"], "invalid choice"),
         (["--timesteps", "10", "--out", "m.zip", "--learning-rate", "2"], "--learning-rate must be in (0, 1)"),
     ],

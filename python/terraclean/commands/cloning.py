@@ -12,6 +12,9 @@ teacher's choices and MaskablePPO then tunes them for the reward.
 - ``clone``: minimises the masked cross-entropy of the teacher's actions
   under the policy, and the squared error of the value head against the
   returns (so that the critic, too, starts where the actor does).
+- DAgger rounds (``--dagger N``): the cloned policy drives, the teacher
+  labels the states it reaches, and the policy is cloned again on all the
+  rows so far, so that it learns to recover from its own mistakes.
 
 Both are deterministic: the same scenarios, seeds and settings give the
 same demonstrations and the same weights.
@@ -21,11 +24,11 @@ from __future__ import annotations
 
 import sys
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, Callable
 
 import numpy as np
 
-__all__ = ["Demonstrations", "demonstrations", "clone", "TEACHERS"]
+__all__ = ["Demonstrations", "demonstrations", "clone", "student", "TEACHERS"]
 
 #: The scripted teachers: the executive's policies that v1's actions express.
 TEACHERS = ("ordered", "extended")
@@ -45,6 +48,17 @@ class Demonstrations:
     def __len__(self) -> int:
         return len(self.actions)
 
+    def __add__(self, other: "Demonstrations") -> "Demonstrations":
+        """Both sets of rows (DAgger aggregates each round's into the last)."""
+        return Demonstrations(
+            observations=np.concatenate([self.observations, other.observations]),
+            masks=np.concatenate([self.masks, other.masks]),
+            actions=np.concatenate([self.actions, other.actions]),
+            returns=np.concatenate([self.returns, other.returns]),
+            episodes=self.episodes + other.episodes,
+            cleared=self.cleared + other.cleared,
+        )
+
 
 def demonstrations(
     teacher: str,
@@ -54,10 +68,16 @@ def demonstrations(
     seed: int = 0,
     gamma: float = 0.99,
     progress: bool = True,
+    driver: Callable[[np.ndarray, np.ndarray], int] | None = None,
 ) -> Demonstrations:
     """``episodes`` episodes of ``teacher`` (reset seeds ``seed``, ``seed + 1``,
     ...) in TerritoryCleaningMacro-v1 made with ``env_kwargs`` (its
-    scenarios or generator, and settings)."""
+    scenarios or generator, and settings).
+
+    With ``driver(observation, mask) -> action`` (DAgger), the driver's
+    actions are taken and the teacher's recorded: the teacher labels the
+    states the student reaches, and the returns are the driver's. ``cleared``
+    then counts the driver's episodes."""
     import gymnasium
 
     import terraclean  # noqa: F401  (registers the envs)
@@ -83,7 +103,8 @@ def demonstrations(
                 observations.append(observation)
                 masks.append(mask)
                 actions.append(action)
-                observation, reward, terminated, truncated, info = env.step(action)
+                taken = action if driver is None else int(driver(observation, mask))
+                observation, reward, terminated, truncated, info = env.step(taken)
                 rewards.append(float(reward))
                 done = terminated or truncated
             cleared += int(terminated)
@@ -159,6 +180,23 @@ def clone(
             taken = distribution.get_actions(deterministic=True)
             agree += int((taken == actions[rows]).sum())
     return {**losses, "agreement": agree / len(actions)}
+
+
+def student(policy: Any) -> Callable[[np.ndarray, np.ndarray], int]:
+    """``policy`` (a MaskableActorCriticPolicy) as a DAgger driver: its deterministic
+    masked action, on one torch thread."""
+    import torch
+
+    def act(observation: np.ndarray, mask: np.ndarray) -> int:
+        threads = torch.get_num_threads()
+        torch.set_num_threads(1)
+        try:
+            action, _ = policy.predict(observation, deterministic=True, action_masks=mask)
+        finally:
+            torch.set_num_threads(threads)
+        return int(action)
+
+    return act
 
 
 def _bar(total: int, unit: str, progress: bool):

@@ -57,7 +57,7 @@ PROG = "python -m terraclean train"
 ALGOS = ("maskable-ppo", "ppo")
 ENVS = ("macro", "macro-v1", "velocity")
 DISTRIBUTIONS = ("gap-mix", "mixture")
-POLICIES = ("slots", "mlp")
+POLICIES = ("slots", "relations", "mlp")
 # The entry of the model .zip that holds terraclean's record of the model.
 METADATA_ENTRY = "terraclean.json"
 METADATA_FORMAT = "terraclean-learned-policy"
@@ -280,8 +280,9 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument("--n-steps", type=_positive_int, default=None,
                         help="rollout length per env (default: 256)")
     parser.add_argument("--policy", choices=POLICIES, default=None,
-                        help="the network: slots (one MLP shared by the object slots, macro env only) or mlp "
-                             "(SB3's MlpPolicy) (default: slots on the macro env, mlp on the velocity env)")
+                        help="the network: slots (one MLP shared by the object slots, macro env only), relations "
+                             "(the same with each slot's neighbours, macro env only) or mlp (SB3's MlpPolicy) "
+                             "(default: slots on the macro env, mlp on the velocity env)")
     parser.add_argument("--net-arch", type=_net_arch, default=[64, 64],
                         help="hidden layer sizes: of the per-slot embedding (slots) or of the policy and value "
                              "MLPs (mlp) (default: 64,64)")
@@ -295,6 +296,9 @@ def build_parser() -> argparse.ArgumentParser:
                         help="the teacher's episodes to clone (default: %(default)s)")
     parser.add_argument("--clone-epochs", type=_positive_int, default=20,
                         help="passes over the demonstrations (default: %(default)s)")
+    parser.add_argument("--dagger", type=_count, default=0, metavar="ROUNDS",
+                        help="DAgger rounds after cloning: the policy drives --clone-episodes / 2 episodes, the "
+                             "teacher labels them, the policy is cloned again on every row (default: %(default)s)")
     parser.add_argument("--learning-rate", type=float, default=None,
                         help="the reinforcement learning's learning rate (default: 3e-4, 1e-4 after --clone)")
     episodes = parser.add_mutually_exclusive_group()
@@ -318,8 +322,10 @@ def _check(parser: argparse.ArgumentParser, args: argparse.Namespace) -> None:
         parser.error("--algo maskable-ppo needs --env macro or macro-v1 (action masks exist for macro actions only)")
     if args.policy is None:
         args.policy = "slots" if macro else "mlp"
-    if args.policy == "slots" and not macro:
-        parser.error("--policy slots needs --env macro or macro-v1 (it gives each object slot its logits)")
+    if args.policy in ("slots", "relations") and not macro:
+        parser.error(f"--policy {args.policy} needs --env macro or macro-v1 (it gives each object slot its logits)")
+    if args.dagger and args.clone is None:
+        parser.error("--dagger needs --clone (it is a round of cloning)")
     if args.clone is not None and (args.env != "macro-v1" or args.algo != "maskable-ppo"):
         parser.error("--clone needs --env macro-v1 and --algo maskable-ppo (the teachers' actions are v1's)")
     if args.timesteps == 0 and args.clone is None:
@@ -491,10 +497,14 @@ def train(args: argparse.Namespace) -> dict[str, Any]:
             from sb3_contrib import MaskablePPO as Algorithm
         else:
             Algorithm = PPO
-        if args.policy == "slots":
+        if args.policy in ("slots", "relations"):
             from terraclean.policies import learned
 
-            network = learned.MaskableSlotPolicy if args.algo == "maskable-ppo" else learned.SlotPolicy
+            masked = args.algo == "maskable-ppo"
+            if args.policy == "slots":
+                network = learned.MaskableSlotPolicy if masked else learned.SlotPolicy
+            else:
+                network = learned.MaskableRelationSlotPolicy if masked else learned.RelationSlotPolicy
         else:
             network = "MlpPolicy"
         model = Algorithm(
@@ -512,8 +522,21 @@ def train(args: argparse.Namespace) -> dict[str, Any]:
                 seed=CLONE_SEED_OFFSET + args.seed, gamma=hyperparameters["gamma"], progress=not args.no_progress)
             losses = cloning.clone(model.policy, data, epochs=args.clone_epochs, seed=args.seed,
                                    progress=not args.no_progress)
-            cloned = {"teacher": args.clone, "episodes": data.episodes, "teacher_cleared": data.cleared,
-                      "steps": len(data), "epochs": args.clone_epochs,
+            teacher_cleared = data.cleared
+            rounds = []
+            for round_ in range(1, args.dagger + 1):
+                driven = cloning.demonstrations(
+                    args.clone, max(1, args.clone_episodes // 2), env_kwargs={**episodes, **env_kwargs},
+                    seed=CLONE_SEED_OFFSET + args.seed + round_ * args.clone_episodes,
+                    gamma=hyperparameters["gamma"], progress=not args.no_progress,
+                    driver=cloning.student(model.policy))
+                data = data + driven
+                losses = cloning.clone(model.policy, data, epochs=args.clone_epochs, seed=args.seed + round_,
+                                       progress=not args.no_progress)
+                rounds.append({"episodes": driven.episodes, "student_cleared": driven.cleared,
+                               "agreement": round(float(losses["agreement"]), 6)})
+            cloned = {"teacher": args.clone, "episodes": data.episodes, "teacher_cleared": teacher_cleared,
+                      "steps": len(data), "epochs": args.clone_epochs, "dagger": rounds,
                       **{key: round(float(value), 6) for key, value in losses.items()}}
         if args.timesteps > 0:
             callbacks = [] if args.no_progress else [_progress_callback(args.timesteps)]

@@ -23,7 +23,8 @@ epsilon), so that one file is the whole policy. SB3 ignores the extra entry:
 
 ## The slot network
 ``SlotPolicy`` / ``MaskableSlotPolicy`` (below): the macro policies' network,
-one MLP shared by the object slots (docs/learning.md).
+one MLP shared by the object slots (docs/learning.md); ``RelationSlotPolicy``
+/ ``MaskableRelationSlotPolicy`` add each slot's neighbours.
 
 torch, stable-baselines3 and sb3-contrib are imported when a model is
 loaded, not when terraclean is.
@@ -208,7 +209,9 @@ def load(path: str | Path, env: gymnasium.Env | None = None) -> LearnedPolicy:
 
 _ROBOT, _SLOT, _TERRITORY = 6, 5, 4     # the vector observation's layout (docs/environments.md)
 _SLOT_FEATURES = 13 + 4 + _TERRITORY    # per slot: slot_features' 13, robot heading and speeds, territory
-_NETWORK_CLASSES = ("SlotPolicy", "MaskableSlotPolicy")
+_NETWORK_CLASSES = ("SlotPolicy", "MaskableSlotPolicy", "RelationSlotPolicy", "MaskableRelationSlotPolicy")
+_RELATION_FEATURES = 5                  # per pair of slots: relation_features'
+_RELATION_WIDTH = 32                    # the pair network's width
 
 
 def __getattr__(name: str):
@@ -286,6 +289,45 @@ def _make_network_classes() -> None:
             features = slot_features(observation, self.slots)
             return self.forward_actor(observation, features), self.forward_critic(observation, features)
 
+    def relation_features(observation: torch.Tensor, slots: int) -> tuple[torch.Tensor, torch.Tensor]:
+        """(B, K, K, 5) features of slot j seen from slot i (in i's radial frame, along which
+        T_min points on a circle: along, across, distance, j's radius, 1 / distance) and the
+        (B, K, K) weight of each pair (1 where both are present and j is not i)."""
+        batch = observation.shape[0]
+        objects = observation[:, _ROBOT:_ROBOT + _SLOT * slots].reshape(batch, slots, _SLOT)
+        ox, oy, radius, present = (objects[..., i] for i in range(4))
+        dx = ox.unsqueeze(1) - ox.unsqueeze(2)  # [b, i, j] = x_j - x_i
+        dy = oy.unsqueeze(1) - oy.unsqueeze(2)
+        norm = torch.sqrt(ox * ox + oy * oy + 1e-8)
+        ux, uy = (ox / norm).unsqueeze(2), (oy / norm).unsqueeze(2)
+        distance = torch.sqrt(dx * dx + dy * dy + 1e-8)
+        features = torch.stack([dx * ux + dy * uy, dx * uy - dy * ux, distance,
+                                radius.unsqueeze(1).expand_as(dx), 1.0 / (distance + 0.05)], dim=-1)
+        others = 1.0 - torch.eye(slots, dtype=observation.dtype, device=observation.device)
+        return features, present.unsqueeze(1) * present.unsqueeze(2) * others
+
+    class RelationSlotExtractor(SlotExtractor):
+        """The slot network with each slot's neighbours: a pair network over every other
+        present slot, pooled (max and mean) into the slot's actor latent, so that a slot
+        sees what blocks its corridors and what a push would carry."""
+
+        def __init__(self, slots: int, hidden: list[int]):
+            super().__init__(slots, hidden)
+            self.pair_pi = mlp([_RELATION_FEATURES, _RELATION_WIDTH, _RELATION_WIDTH])
+            self.mix_pi = mlp([2 * self.width + 2 * _RELATION_WIDTH, self.width])
+
+        def forward_actor(self, observation, features=None):
+            features, present = features or slot_features(observation, self.slots)
+            embedding = self.embed_pi(features)
+            context = pool(embedding, present).unsqueeze(1).expand_as(embedding)
+            pairs, weight = relation_features(observation, self.slots)
+            encoded = self.pair_pi(pairs)  # (B, K, K, w)
+            mask = weight.unsqueeze(-1)
+            strongest = torch.where(mask > 0, encoded, torch.full_like(encoded, -1.0)).max(dim=2).values
+            mean = (encoded * mask).sum(2) / mask.sum(2).clamp(min=1.0)
+            latent = torch.cat([embedding, context, strongest, mean], dim=-1)
+            return self.mix_pi(latent).reshape(observation.shape[0], -1)
+
     class SlotHead(nn.Module):
         """The action_net: one linear layer shared by the slots, (B, K*h) -> (B, K*D) logits."""
 
@@ -303,6 +345,8 @@ def _make_network_classes() -> None:
     class SlotMixin:
         """Builds the slot network in place of SB3's MLP; ``net_arch`` is the per-slot embedding."""
 
+        _extractor = SlotExtractor
+
         def _build_mlp_extractor(self) -> None:
             size = self.observation_space.shape[0]
             slots, remainder = divmod(size - _ROBOT - _TERRITORY, _SLOT)
@@ -311,7 +355,7 @@ def _make_network_classes() -> None:
             if not isinstance(self.net_arch, list) or not self.net_arch:
                 raise ValueError(f"the slot network's net_arch must be a list of layer sizes, got {self.net_arch!r}")
             self.slots, self.bins = slots, self.action_space.n // slots
-            self.mlp_extractor = SlotExtractor(slots, list(self.net_arch))
+            self.mlp_extractor = self._extractor(slots, list(self.net_arch))
 
         def _build(self, lr_schedule) -> None:
             super()._build(lr_schedule)
@@ -324,7 +368,17 @@ def _make_network_classes() -> None:
     class MaskableSlotPolicy(SlotMixin, MaskableActorCriticPolicy):
         """The slot network for MaskablePPO on the macro env."""
 
-    for cls in (SlotPolicy, MaskableSlotPolicy):
+    class RelationSlotPolicy(SlotMixin, ActorCriticPolicy):
+        """The slot network with neighbours (``--policy relations``) for PPO."""
+
+        _extractor = RelationSlotExtractor
+
+    class MaskableRelationSlotPolicy(SlotMixin, MaskableActorCriticPolicy):
+        """The slot network with neighbours (``--policy relations``) for MaskablePPO."""
+
+        _extractor = RelationSlotExtractor
+
+    for cls in (SlotPolicy, MaskableSlotPolicy, RelationSlotPolicy, MaskableRelationSlotPolicy):
         cls.__module__ = __name__
         globals()[cls.__name__] = cls
 
