@@ -109,12 +109,12 @@ class TerritoryCleaningEnv(gymnasium.Env):
       (group pushes carry objects out ahead of the pushed one); of the
       sector's corridors that qualify, the one of least estimated time;
     - kinds 1 .. R: a relocation of the object by each of the planner's
-      R = 4 distances (1, 2, 3 and 4.5 R_MR), along the first of the
+      R = 4 distances (0.25, 0.5, 1 and 3 R_MR), along the first of the
       planner's 24 relocation headings in the bin's sector that qualifies,
       leaving the object on the territory; open only for an object that no
       out push can take;
     - kind R + 1: a contact push along the bin's centre with no condition
-      checked, open only where no other action pushes, and at most
+      checked, open only where no out or group push exists, and at most
       ``contact_pushes`` (default 12) times an episode, as the executive's
       ``extended`` policy makes them.
     A relocation earns no reward of its own: it is credited only through the

@@ -97,7 +97,7 @@ void Env::examine_extended(const planning::World& world, const scenario::Robot& 
   // Relocations, of the objects that no out push can take.
   std::vector<planning::CandidateSet> sets;
   std::vector<std::size_t> actions;
-  bool any = false;
+  bool any = false;  // an out or group push exists
   for (std::size_t slot = 0; slot < observed; ++slot) {
     if (outside_[slot]) {
       continue;
@@ -120,12 +120,13 @@ void Env::examine_extended(const planning::World& world, const scenario::Robot& 
   if (!sets.empty()) {
     auto results = macro_->planner().first_of(world, robot, sets, {.paths = false, .stop_at_first = false});
     for (std::size_t k = 0; k < sets.size(); ++k) {
-      any = any || results[k].push.has_value();
       examined.failures[actions[k]] = results[k].push ? "" : std::string(planning::to_string(results[k].failure));
       examined.pushes[actions[k]] = std::move(results[k].push);
     }
   }
-  // Contact pushes, only where nothing else pushes.
+  // Contact pushes, only where no out or group push exists: as the
+  // executive, which makes them where its relocation search finds nothing
+  // worth doing (and relocations may still be legal there).
   for (std::size_t slot = 0; slot < observed; ++slot) {
     if (outside_[slot]) {
       continue;

@@ -43,7 +43,7 @@ enum class MacroActions {
   /// extended planner's conditions; kinds 1..R relocations by each of the
   /// planner's relocation_distances (times R_MR), for objects with no out
   /// push; kind R + 1 contact pushes, with none of the conditions checked,
-  /// only where no other action pushes and at most
+  /// only where no out or group push exists and at most
   /// executive.contact_pushes times an episode.
   extended,
 };
@@ -99,8 +99,8 @@ struct StepResult {
   /// that does not hold ("object_absent", "no_clear_corridor",
   /// "start_outside", "start_blocked", "no_path"), why an extended action is
   /// not open ("object_pushable": a relocation of an object that an out
-  /// push can take; "push_exists": a contact push where another action
-  /// pushes; "contacts_spent": no contact push left this episode), or how
+  /// push can take; "push_exists": a contact push where an out or group
+  /// push exists; "contacts_spent": no contact push left this episode), or how
   /// the skill failed ("objects_moved", "approach_timeout", "push_failed",
   /// "time_limit").
   std::string macro_failure;
