@@ -253,6 +253,7 @@ void bind_scenario(py::module_& m) {
       },
       "name"_a);
   m.attr("DEFAULT_RING_GAP") = scenario::kDefaultRingGap;
+  m.attr("DEFAULT_MANEUVER_RADIUS") = scenario::Robot{}.maneuver_radius;  // R_MR [m], the C++ default
   m.attr("SCENARIO_FORMAT") = std::string(scenario::kScenarioFormat);
   m.attr("SCENARIO_VERSION") = scenario::kScenarioVersion;
 }

@@ -17,7 +17,7 @@ def generate(
     radius: float | tuple[float, float] = 0.035,
     boundary_gap: float = 0.0,
     robot_gap: float = 0.0,
-    maneuver_radius: float = 0.11,
+    maneuver_radius: float = _core.DEFAULT_MANEUVER_RADIUS,
     ring_gap: float | None = None,
     ring_radius: float | None = None,
     inside: int = 0,

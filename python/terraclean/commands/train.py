@@ -43,6 +43,8 @@ import zipfile
 from pathlib import Path
 from typing import Any, Sequence
 
+from terraclean import _core
+
 __all__ = [
     "DEFAULT_DISTRIBUTION",
     "HELD_OUT_FIRST_SEED",
@@ -63,7 +65,7 @@ METADATA_ENTRY = "terraclean.json"
 METADATA_FORMAT = "terraclean-learned-policy"
 
 # The default training distribution ("gap-mix"): pool scenarios drawn by generator seeds 0, 1, ...
-MANEUVER_RADIUS = 0.11
+MANEUVER_RADIUS = _core.DEFAULT_MANEUVER_RADIUS  # R_MR [m], the C++ robot's default
 DEFAULT_DISTRIBUTION: dict[str, Any] = {
     "kind": "gap-mix",
     "objects": [3, 8],             # inclusive range of object counts

@@ -12,13 +12,15 @@ import copy
 from dataclasses import dataclass
 from typing import Any
 
+from terraclean import _core
+
 __all__ = [
     "Sweep", "MANEUVER_RADIUS", "GAP_FRACTIONS", "GAP_COUNTS", "GAP_TERRITORIES", "HARD_RADIUS", "sweeps", "sweep",
     "SWEEPS",
 ]
 
-#: terraclean.generate's default manoeuvre radius R_MR [m].
-MANEUVER_RADIUS = 0.11
+#: terraclean.generate's default manoeuvre radius R_MR [m]: the C++ robot's.
+MANEUVER_RADIUS = _core.DEFAULT_MANEUVER_RADIUS
 
 #: The "gap" sweep's minimum gaps between objects, as fractions of 2 R_MR.
 GAP_FRACTIONS = (0.25, 0.5, 0.75, 1.0, 1.5, 2.0)

@@ -104,7 +104,7 @@ struct StepResult {
   /// the skill failed ("objects_moved", "approach_timeout", "push_failed",
   /// "time_limit").
   std::string macro_failure;
-  double planning_seconds = 0.0;  ///< Macro mode: CPU time spent planning this step [s, wall clock].
+  double planning_seconds = 0.0;  ///< Macro mode: wall-clock time spent planning this step [s].
   double physics_seconds = 0.0;   ///< Macro mode: time spent in control and physics this step [s, wall clock].
   std::size_t physics_steps = 0;  ///< Simulator steps taken this step.
   double path_length = 0.0;       ///< Distance the robot's centre travelled this episode so far [m].
