@@ -150,6 +150,18 @@ def test_shipped_model_takes_only_unmasked_actions():
                 break
 
 
+def test_the_shipped_model_is_v1s_and_v0s_still_loads_by_path():
+    shipped = learned.load(learned.shipped_model_path())
+    assert shipped.env_kwargs["macro_actions"] == "extended"
+    assert shipped.metadata["training"]["cloning"]["teacher"] == "ordered"
+    v0_path = learned.shipped_model_path().parent / "macro_maskable_ppo.zip"
+    env = gymnasium.make(MACRO, scenario="kegelring")
+    policy = terraclean.policies.make(f"ppo:{v0_path}", env)
+    assert policy.env_kwargs.get("macro_actions", "out") == "out"
+    observation, info = env.reset(seed=0)
+    assert env.unwrapped.action_masks()[policy.act(observation, info)]
+
+
 def test_load_rejects_other_files(tmp_path):
     plain = tmp_path / "plain.zip"
     with zipfile.ZipFile(plain, "w") as archive:

@@ -46,11 +46,12 @@ __all__ = ["LearnedPolicy", "load", "read_metadata", "shipped_model_path"]
 
 _METADATA_ENTRY = "terraclean.json"  # as terraclean.commands.train writes it
 _METADATA_FORMAT = "terraclean-learned-policy"
-_SHIPPED = "macro_maskable_ppo.zip"
+_SHIPPED = "macro_v1_maskable_ppo.zip"
 
 
 def shipped_model_path() -> Path:
-    """The MaskablePPO macro policy installed with the package (see docs/learning.md)."""
+    """The MaskablePPO policy for TerritoryCleaningMacro-v1 installed with the package (docs/learning.md;
+    the earlier v0 model, macro_maskable_ppo.zip beside it, still loads by path)."""
     return Path(__file__).resolve().parent.parent / "models" / _SHIPPED
 
 
