@@ -5,7 +5,9 @@ held-out episodes of its training distribution.
 
     .venv/bin/python bench/learned_policy_eval.py [--model PATH] [--episodes 300] [--json results.json]
 
-Without ``--model``, the model shipped in the package. Episode i is held-out
+Without ``--model``, the v0 model shipped in the package
+(``models/macro_maskable_ppo.zip``, trained on gap-mix; the v1 model's study
+is ``bench/policy_study.py``). Episode i is held-out
 scenario i of the model's training distribution (for the default gap-mix
 distribution: generator seeds from 1,000,000 on, never in the training
 pool), reset with seed i; every policy plays the same episodes. Prints, per
@@ -135,7 +137,7 @@ def main() -> None:
     import torch
 
     torch.set_num_threads(1)
-    model_path = args.model or str(shipped_model_path())
+    model_path = args.model or str(shipped_model_path().parent / "macro_maskable_ppo.zip")
     learned = load(model_path)
     if learned.action_mode != "macro":
         raise SystemExit("this evaluation is for macro policies")
