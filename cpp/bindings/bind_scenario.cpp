@@ -168,7 +168,9 @@ void bind_scenario(py::module_& m) {
       .def_readonly("max_acceleration", &Robot::max_acceleration, "[m/s^2]")
       .def_readonly("wheel_base", &Robot::wheel_base, "[m]")
       .def_readonly("mass", &Robot::mass, "[kg]")
-      .def_readonly("marker_size", &Robot::marker_size, "[m]");
+      .def_readonly("marker_size", &Robot::marker_size, "[m]")
+      .def_readonly("marker_height", &Robot::marker_height,
+                    "Height of the marker above the floor, the robot's top [m]; 0: on the floor.");
 
   py::class_<Object>(m, "Object", "An object to push out (read-only).")
       .def_readonly("id", &Object::id)

@@ -53,6 +53,22 @@ TEST(ScenarioJson, RoundTripIsLosslessToTheBit) {
   }
 }
 
+TEST(ScenarioJson, MarkerHeightIsWrittenOnlyWhenSet) {
+  // Files from before marker_height keep their bytes: it is written only
+  // when not 0, and read back to the bit when it is.
+  Scenario flat = generate(GeneratorOptions{});
+  const std::string flat_text = dump_scenario(flat);
+  EXPECT_EQ(flat_text.find("marker_height"), std::string::npos);
+  EXPECT_EQ(parse_scenario(flat_text).robot.marker_height, 0.0);
+  Scenario raised = flat;
+  raised.robot.marker_height = 0.1 + 0.02;
+  const std::string raised_text = dump_scenario(raised);
+  EXPECT_NE(raised_text.find("\"marker_height\": 0.12000000000000001"), std::string::npos) << raised_text;
+  const Scenario read = parse_scenario(raised_text);
+  EXPECT_EQ(read.robot.marker_height, raised.robot.marker_height);
+  EXPECT_EQ(dump_scenario(read), raised_text);
+}
+
 TEST(ScenarioJson, PolygonTerritoryIsStoredCounterClockwise) {
   Json document = test::valid_scenario_json();
   document["territory"] = {{"polygon", {{-1, -1}, {-1, 1}, {1, 1}, {1, -1}}}};  // clockwise

@@ -99,6 +99,10 @@ const RuleCase kCases[] = {
     {"size_on_circle", [](Json& j) { j["objects"][0]["size"] = {0.05, 0.05}; }, "/objects/0/size", "boxes only", ""},
     {"marker_too_large", [](Json& j) { j["robot"]["marker_size"] = 0.14; }, "/robot/marker_size", "fit on the footprint",
      "0.14"},
+    {"marker_below_the_floor", [](Json& j) { j["robot"]["marker_height"] = -0.1; }, "/robot/marker_height",
+     "must be >= 0", "-0.1"},
+    {"marker_height_not_a_number", [](Json& j) { j["robot"]["marker_height"] = "high"; }, "/robot/marker_height",
+     "must be a number", "\"high\""},
 };
 
 class ValidationRule : public testing::TestWithParam<RuleCase> {};

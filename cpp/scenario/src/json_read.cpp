@@ -217,7 +217,7 @@ class Reader {
     }
     only_keys(*value, path,
               {"pose", "maneuver_radius", "footprint", "max_speed", "max_angular_speed", "max_acceleration",
-               "wheel_base", "mass", "marker_size"});
+               "wheel_base", "mass", "marker_size", "marker_height"});
     if (const Json* pose = member(*value, path, "pose", true)) {
       if (auto xyh = numbers(*pose, path + "/pose", 3, "[x, y, heading] in metres and radians")) {
         robot.pose = {{(*xyh)[0], (*xyh)[1]}, (*xyh)[2]};
@@ -237,6 +237,7 @@ class Reader {
     number(*value, path, "wheel_base", robot.wheel_base);
     number(*value, path, "mass", robot.mass);
     number(*value, path, "marker_size", robot.marker_size);
+    number(*value, path, "marker_height", robot.marker_height);
   }
 
   void objects(const Json& document, std::vector<Object>& objects) {

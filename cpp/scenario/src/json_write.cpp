@@ -22,7 +22,7 @@ Json territory_json(const geometry::ConvexRegion& territory) {
 }
 
 Json robot_json(const Robot& robot) {
-  return {{"pose", Json::array({robot.pose.position.x(), robot.pose.position.y(), robot.pose.heading})},
+  Json json = {{"pose", Json::array({robot.pose.position.x(), robot.pose.position.y(), robot.pose.heading})},
           {"maneuver_radius", robot.maneuver_radius},
           {"footprint", {{"length", robot.footprint.length}, {"width", robot.footprint.width}}},
           {"max_speed", robot.max_speed},
@@ -31,6 +31,12 @@ Json robot_json(const Robot& robot) {
           {"wheel_base", robot.wheel_base},
           {"mass", robot.mass},
           {"marker_size", robot.marker_size}};
+  // Written only when set, so that files from before it existed, and the
+  // scenarios they give, keep their bytes.
+  if (robot.marker_height != 0.0) {
+    json["marker_height"] = robot.marker_height;
+  }
+  return json;
 }
 
 Json object_json(const Object& object) {

@@ -127,6 +127,9 @@ Soundness check_values(const Scenario& scenario, const ReadParts& read, Checker&
   check.positive("/robot/wheel_base", robot.wheel_base);
   check.positive("/robot/mass", robot.mass);
   const bool marker_sound = check.positive("/robot/marker_size", robot.marker_size);
+  // How far below the camera it must stay depends on the camera: the
+  // synthetic camera checks that (behavior::simulate, CameraRenderer).
+  check.non_negative("/robot/marker_height", robot.marker_height);
   if (robot_sound && read.robot) {
     const double circumradius = robot.circumradius();
     if (circumradius > robot.maneuver_radius) {

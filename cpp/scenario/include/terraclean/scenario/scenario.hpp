@@ -37,6 +37,7 @@ struct Robot {
   double wheel_base = 0.12;        ///< Distance between the wheels [m].
   double mass = 0.8;               ///< [kg].
   double marker_size = 0.06;       ///< Side of the ArUco marker on top [m].
+  double marker_height = 0.0;      ///< Height of the marker above the floor: the robot's top [m]; 0 draws it on the floor.
 
   /// The footprint rectangle at the robot's pose.
   geometry::OrientedRect body() const;
