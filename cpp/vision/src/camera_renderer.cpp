@@ -22,6 +22,7 @@
 #include <string>
 #include <unordered_map>
 #include <utility>
+#include <vector>
 
 #include "brightness_falloff.hpp"
 #include "floor_patterns.hpp"
@@ -40,6 +41,7 @@ constexpr float kLineGrey = 25.0f;       ///< The boundary line; texture adds +-
 constexpr float kLineTexture = 3.0f;
 constexpr float kBeyondFloor = 60.0f;    ///< Pixels whose ray misses the floor.
 constexpr float kRobotBodyGrey = 140.0f;
+constexpr float kRobotSideGrey = 105.0f; ///< The robot's sides, seen when its top is above the floor.
 constexpr float kPlateWhite = 240.0f;    ///< The robot's top plate and a floor marker's square.
 constexpr float kMarkerBlack = 20.0f;
 constexpr float kCanRimShade = 0.72f;    ///< Brightness at a can's rim relative to its centre.
@@ -69,7 +71,42 @@ struct Body {
   Bgr colour{};
   double metres_per_pixel = 1e-3;        ///< Near the body's centre [m/px].
   cv::Rect pixels;                       ///< Projected bounding box, clipped to the image [px].
+  /// A robot whose top is above the floor: the floor outline of what the
+  /// camera sees of it (its footprint and its top, seen from the camera,
+  /// and the sides between), counter-clockwise; empty for a flat robot.
+  std::vector<Vec2> silhouette;
 };
+
+/// The convex hull of `points`, counter-clockwise (Andrew's monotone chain).
+std::vector<Vec2> convex_hull(std::vector<Vec2> points) {
+  std::sort(points.begin(), points.end(),
+            [](const Vec2& a, const Vec2& b) { return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y()); });
+  std::vector<Vec2> hull(2 * points.size());
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    while (k >= 2 && geometry::cross(hull[k - 1] - hull[k - 2], points[i] - hull[k - 2]) <= 0.0) --k;
+    hull[k++] = points[i];
+  }
+  for (std::size_t i = points.size() - 1, lower = k + 1; i-- > 0;) {
+    while (k >= lower && geometry::cross(hull[k - 1] - hull[k - 2], points[i] - hull[k - 2]) <= 0.0) --k;
+    hull[k++] = points[i];
+  }
+  hull.resize(k > 1 ? k - 1 : k);
+  return hull;
+}
+
+/// Signed distance [m] from `p` to the convex counter-clockwise polygon
+/// `polygon`, as the largest distance beyond any of its edges' lines
+/// (exact inside and along the edges, which is where coverage needs it).
+double polygon_distance(const std::vector<Vec2>& polygon, const Vec2& p) {
+  double distance = -std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < polygon.size(); ++i) {
+    const Vec2& a = polygon[i];
+    const Vec2 edge = polygon[(i + 1) % polygon.size()] - a;
+    distance = std::max(distance, geometry::cross(edge, p - a) / -edge.norm());
+  }
+  return distance;
+}
 
 /// What a body puts on one pixel: its coverage and its colour there.
 struct Paint {
@@ -95,12 +132,23 @@ class CameraRenderer::Impl {
         line_width_(scenario.line_width),
         footprint_(scenario.robot.footprint),
         robot_marker_(0, scenario.robot.marker_size),
+        marker_height_(scenario.robot.marker_height),
         floor_markers_(std::move(floor_markers)),
         falloff_(noise, camera.image().width, camera.image().height) {
     noise_.validate();
     if (!(line_width_ >= 0.0)) {
       throw std::invalid_argument("CameraRenderer: line_width must be >= 0, got " + std::to_string(line_width_));
     }
+    const double camera_height = camera.pose().position.z();
+    if (!(std::isfinite(marker_height_) && marker_height_ >= 0.0 && marker_height_ < camera_height)) {
+      throw std::invalid_argument("CameraRenderer: /robot/marker_height must be finite, >= 0 and below the camera's " +
+                                  std::to_string(camera_height) + " m above the floor, got " +
+                                  std::to_string(marker_height_));
+    }
+    // A point at the top's height seen at floor point F lies on the ray from
+    // the camera's centre C through F: its (x, y) is C + (F - C) s.
+    top_scale_ = 1.0 - marker_height_ / camera_height;
+    camera_foot_ = camera.pose().position.head<2>();
     const double marker = scenario.robot.marker_size;
     // The top plate: the marker with a quiet zone of one to two cells, as
     // wide as the footprint allows with a 1 cm grey rim.
@@ -402,6 +450,26 @@ class CameraRenderer::Impl {
       body.half_b = 0.5 * footprint_.width;
       body.metres_per_pixel = metres_per_pixel_at(scene.robot->position);
       body.pixels = projected_bounds(scene.robot->position, std::hypot(body.half_a, body.half_b));
+      if (marker_height_ > 0.0) {
+        // Its footprint on the floor, and its top where the camera sees it
+        // in the floor plane; the sides join them.
+        std::vector<Vec2> corners;
+        for (const double a : {-body.half_a, body.half_a}) {
+          for (const double b : {-body.half_b, body.half_b}) {
+            const Vec2 corner = scene.robot->position + a * Vec2(body.frame.cos_h, body.frame.sin_h) +
+                                b * Vec2(body.frame.sin_h, -body.frame.cos_h);
+            corners.push_back(corner);
+            corners.push_back(camera_foot_ + (corner - camera_foot_) / top_scale_);
+          }
+        }
+        body.silhouette = convex_hull(corners);
+        Vec2 centre = Vec2::Zero();
+        for (const Vec2& v : body.silhouette) centre += v;
+        centre /= static_cast<double>(body.silhouette.size());
+        double reach = 0.0;
+        for (const Vec2& v : body.silhouette) reach = std::max(reach, (v - centre).norm());
+        body.pixels = projected_bounds(centre, reach);
+      }
       if (!body.pixels.empty()) {
         bodies.push_back(body);
       }
@@ -430,6 +498,9 @@ class CameraRenderer::Impl {
         break;
       }
       case Body::Kind::robot: {
+        if (!body.silhouette.empty()) {
+          return paint_raised_robot(body, p);
+        }
         const double a = body.frame.a(p);
         const double b = body.frame.b(p);
         result.alpha = coverage(box_distance(a, b, body.half_a, body.half_b), mpp);
@@ -444,6 +515,34 @@ class CameraRenderer::Impl {
         break;
       }
     }
+    return result;
+  }
+
+  /// A robot whose top, with its plate and marker, is `marker_height_` above
+  /// the floor, at the floor point `p` the pixel sees: its top where the ray
+  /// meets the top's plane inside the footprint, else its side where the ray
+  /// passes through the body.
+  Paint paint_raised_robot(const Body& body, const Vec2& p) const {
+    const double mpp = body.metres_per_pixel;
+    Paint result;
+    result.alpha = coverage(polygon_distance(body.silhouette, p), mpp);
+    if (result.alpha <= 0.0) {
+      return result;
+    }
+    const Vec2 top_point = camera_foot_ + (p - camera_foot_) * top_scale_;
+    const double top_mpp = mpp * top_scale_;  // a pixel is smaller up there
+    const double a = body.frame.a(top_point);
+    const double b = body.frame.b(top_point);
+    double grey = kRobotBodyGrey;
+    const double plate = coverage(box_distance(a, b, plate_half_, plate_half_), top_mpp);
+    if (plate > 0.0) {
+      const double top = kMarkerBlack + (kPlateWhite - kMarkerBlack) * robot_marker_.white(a, b, top_mpp);
+      grey += (top - grey) * plate;
+    }
+    const double on_top = coverage(box_distance(a, b, body.half_a, body.half_b), top_mpp);
+    grey = kRobotSideGrey + (grey - kRobotSideGrey) * on_top;
+    result.alpha = std::max(result.alpha, on_top);
+    result.colour = {static_cast<float>(grey), static_cast<float>(grey), static_cast<float>(grey)};
     return result;
   }
 
@@ -480,6 +579,9 @@ class CameraRenderer::Impl {
   double line_width_;
   scenario::Footprint footprint_;
   MarkerPattern robot_marker_;
+  double marker_height_ = 0.0;  ///< The robot's top above the floor [m].
+  double top_scale_ = 1.0;      ///< (camera height - marker_height_) / camera height.
+  Vec2 camera_foot_{0.0, 0.0};  ///< The floor point below the camera's centre [m].
   double plate_half_ = 0.0;
   std::vector<FloorMarker> floor_markers_;
   std::vector<MarkerPattern> floor_patterns_;
