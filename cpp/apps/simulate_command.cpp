@@ -37,6 +37,9 @@ struct SimulateArguments {
   std::string perception = "truth";
   double camera_tilt = 0.0;   // [deg]
   double camera_noise = 1.0;  // 0: clean, 1: moderate
+  double camera_fps = 30.0;   // frames per simulated second
+  int camera_latency = 1;     // frames
+  int camera_jpeg = 80;       // JPEG quality; 0: none
   std::string camera_video;
   bool draw_detections = false;
   bool realtime = false;
@@ -143,8 +146,22 @@ int run_simulate(const SimulateArguments& args) {
   if (!(args.camera_noise >= 0.0 && args.camera_noise <= 20.0)) {
     throw std::invalid_argument("--camera-noise must be within [0, 20], got " + std::to_string(args.camera_noise));
   }
+  if (!(args.camera_fps > 0.0 && args.camera_fps <= 1000.0)) {
+    throw std::invalid_argument("--camera-fps must be within (0, 1000] frames per second, got " +
+                                std::to_string(args.camera_fps));
+  }
+  if (args.camera_latency < 0 || args.camera_latency > 30) {
+    throw std::invalid_argument("--camera-latency must be 0 to 30 frames, got " + std::to_string(args.camera_latency));
+  }
+  if (args.camera_jpeg < 0 || args.camera_jpeg > 100) {
+    throw std::invalid_argument("--camera-jpeg must be a quality of 1 to 100, or 0 for none, got " +
+                                std::to_string(args.camera_jpeg));
+  }
   options.camera.tilt = args.camera_tilt * std::numbers::pi / 180.0;
   options.camera.noise = vision::CameraNoise::scaled(args.camera_noise);
+  options.camera.frame_rate = args.camera_fps;
+  options.camera.latency = args.camera_latency;
+  options.camera.jpeg_quality = args.camera_jpeg;
   if (args.draw_detections && args.camera_video.empty()) {
     throw std::invalid_argument("--draw-detections needs --camera-video");
   }
@@ -231,6 +248,14 @@ void add_simulate_command(CLI::App& app, int& status) {
       ->capture_default_str();
   command->add_option("--camera-noise", args->camera_noise,
                       "With vision: image noise, 0 (clean) to 1 (moderate) and beyond")
+      ->capture_default_str();
+  command->add_option("--camera-fps", args->camera_fps, "With vision: frames the camera takes per simulated second")
+      ->capture_default_str();
+  command->add_option("--camera-latency", args->camera_latency,
+                      "With vision: frame periods from taking a frame to the executive seeing it")
+      ->capture_default_str();
+  command->add_option("--camera-jpeg", args->camera_jpeg,
+                      "With vision: JPEG quality each frame goes through, as from an MJPEG stream (0: none)")
       ->capture_default_str();
   command->add_option("--camera-video", args->camera_video,
                       "With vision: record the camera's frames as an MP4 (25 frames per simulated second), which "

@@ -108,8 +108,8 @@ void bind_behavior(py::module_& m) {
   m.def(
       "simulate",
       [](const scenario::Scenario& s, const std::string& policy, std::uint64_t seed, double odometry_noise,
-         const std::string& perception, double camera_tilt, double camera_noise, bool group_pushes,
-         std::optional<std::size_t> contact_pushes) {
+         const std::string& perception, double camera_tilt, double camera_noise, double camera_fps,
+         int camera_latency, int camera_jpeg, bool group_pushes, std::optional<std::size_t> contact_pushes) {
         behavior::SimulateOptions options;
         try {
           options.executive = behavior::policy_config(policy);
@@ -141,8 +141,22 @@ void bind_behavior(py::module_& m) {
         if (!(camera_noise >= 0.0 && camera_noise <= 20.0)) {
           throw py::value_error("camera_noise must be within [0, 20], got " + std::to_string(camera_noise));
         }
+        if (!(camera_fps > 0.0 && camera_fps <= 1000.0)) {
+          throw py::value_error("camera_fps must be within (0, 1000] frames per second, got " +
+                                std::to_string(camera_fps));
+        }
+        if (camera_latency < 0 || camera_latency > 30) {
+          throw py::value_error("camera_latency must be 0 to 30 frames, got " + std::to_string(camera_latency));
+        }
+        if (camera_jpeg < 0 || camera_jpeg > 100) {
+          throw py::value_error("camera_jpeg must be a quality of 1 to 100, or 0 for none, got " +
+                                std::to_string(camera_jpeg));
+        }
         options.camera.tilt = camera_tilt;
         options.camera.noise = vision::CameraNoise::scaled(camera_noise);
+        options.camera.frame_rate = camera_fps;
+        options.camera.latency = camera_latency;
+        options.camera.jpeg_quality = camera_jpeg;
         SimulatedRun result{s, {}};
         {
           py::gil_scoped_release release;
@@ -151,13 +165,16 @@ void bind_behavior(py::module_& m) {
         return result;
       },
       "scenario"_a, py::kw_only(), "policy"_a = "primitive", "seed"_a = 0, "odometry_noise"_a = 0.0,
-      "perception"_a = "truth", "camera_tilt"_a = 0.0, "camera_noise"_a = 1.0, "group_pushes"_a = true,
+      "perception"_a = "truth", "camera_tilt"_a = 0.0, "camera_noise"_a = 1.0, "camera_fps"_a = 30.0,
+      "camera_latency"_a = 1, "camera_jpeg"_a = 80, "group_pushes"_a = true,
       "contact_pushes"_a = py::none(),
       "Run the closed-loop executive (the paper's Algorithm 3, or another policy: extended, cost, minimal, naive, "
       "with C++ motion control) in the Box2D simulator until the territory is clear, nothing can be pushed, or "
       "the scenario's time limit passes. With "
       "perception='vision' the executive sees only what the detector finds in the synthetic overhead camera's "
-      "frames (camera_tilt [rad] from vertical, camera_noise 0 clean to 1 moderate). For policy='extended', "
+      "frames (camera_tilt [rad] from vertical, camera_noise 0 clean to 1 moderate; the camera takes camera_fps "
+      "frames a second, each seen camera_latency frames later, through JPEG of quality camera_jpeg, 0 for none; "
+      "the robot's marker is at the scenario's robot.marker_height). For policy='extended', "
       "group_pushes=False leaves out group pushes, and contact_pushes caps the contact pushes it makes where no "
       "push meets the conditions (default 12; 0: stop as impossible there).");
 }

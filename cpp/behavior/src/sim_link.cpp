@@ -1,6 +1,8 @@
 #include "terraclean/behavior/sim_link.hpp"
 
 #include <chrono>
+#include <stdexcept>
+#include <string>
 
 namespace terraclean::behavior {
 
@@ -29,6 +31,15 @@ WorldView SimPerception::observe() {
 
 RunResult simulate(const scenario::Scenario& scenario, const SimulateOptions& options) {
   const auto began = std::chrono::steady_clock::now();
+  if (options.perception == PerceptionKind::vision) {
+    options.camera.validate();
+    const double camera_height = framing_camera(scenario, options.camera).pose().position.z();
+    if (!(scenario.robot.marker_height < camera_height)) {
+      throw std::invalid_argument("/robot/marker_height: must be below the camera's height above the floor (" +
+                                  std::to_string(camera_height) + " m), got " +
+                                  std::to_string(scenario.robot.marker_height));
+    }
+  }
   sim::SimOptions sim_options;
   sim_options.seed = options.seed;
   sim_options.odometry_noise = options.odometry_noise;
@@ -40,9 +51,13 @@ RunResult simulate(const scenario::Scenario& scenario, const SimulateOptions& op
     const vision::PinholeCamera camera = framing_camera(scenario, options.camera);
     vision::CameraNoise noise = options.camera.noise;
     noise.seed = options.seed;
-    SimCamera frames(simulator, camera, noise);
-    VisionPerception perception(scenario, frames, vision::Calibration::of(camera), options.frame_observer);
+    SimCamera frames(simulator, camera, noise, options.camera);
+    // The detector places the marker at the height the camera sees it at.
+    VisionPerception perception(scenario, frames, vision::Calibration::of(camera), options.frame_observer,
+                                scenario.robot.marker_height);
     result = executive.run(perception, driver, options.progress);
+    // The executive's clock is the last frame's; the run ends now.
+    result.sim_time = simulator.time();
   } else {
     SimPerception perception(simulator);
     result = executive.run(perception, driver, options.progress);

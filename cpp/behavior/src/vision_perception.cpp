@@ -55,7 +55,10 @@ VisionPerception::VisionPerception(const scenario::Scenario& scenario, vision::F
 WorldView VisionPerception::observe() {
   WorldView view;
   std::optional<vision::Frame> frame = camera_lost_ ? std::nullopt : camera_.next();
-  if (frame) {
+  if (frame && last_index_ && frame->index == *last_index_) {
+    // No new frame since the last look: the view stays what it was.
+  } else if (frame) {
+    last_index_ = frame->index;
     frame_ = detector_.detect(frame->image);
     tracker_.update(frame_);
     last_time_ = frame->time;

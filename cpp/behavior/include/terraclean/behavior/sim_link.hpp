@@ -65,8 +65,11 @@ struct SimulateOptions {
 
 /// Runs the closed-loop executive on a fresh simulator of `scenario`: the
 /// whole terraclean-run result, objects, time outside and collisions included.
-/// With PerceptionKind::vision, every control step renders a camera frame and
-/// the executive sees only what the detector finds in it.
+/// With PerceptionKind::vision, the camera takes frames at its frame rate
+/// (SimCameraOptions), each delivered its latency later, and the executive
+/// sees only what the detector finds in them, the marker placed at the
+/// scenario's marker_height. Throws std::invalid_argument for bad camera
+/// options or a marker_height not below the camera.
 RunResult simulate(const scenario::Scenario& scenario, const SimulateOptions& options = {});
 
 }  // namespace terraclean::behavior

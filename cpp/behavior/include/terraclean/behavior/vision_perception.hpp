@@ -4,6 +4,7 @@
 /// serves the synthetic camera in the simulator (sim_camera.hpp) and any
 /// cv::VideoCapture source on a real setup.
 
+#include <cstdint>
 #include <functional>
 #include <optional>
 
@@ -39,7 +40,8 @@ class VisionPerception final : public Perception {
   VisionPerception(const scenario::Scenario& scenario, vision::FrameSource& camera, vision::Calibration calibration,
                    FrameObserver observer = {}, double marker_height = 0.0);
 
-  /// Takes the next frame. Objects still on the territory are `objects`
+  /// Takes the next frame; a frame of the same index as the last one (the
+  /// camera took none since) changes nothing. Objects still on the territory are `objects`
   /// (circles of their detected circumscribed radius), those fully outside
   /// are `gone`; `settling` while a track on the territory is younger than
   /// 3 frames or was missed in the last one. Until the marker is first seen, after more than 3 frames
@@ -63,6 +65,7 @@ class VisionPerception final : public Perception {
   vision::FrameDetections frame_;
   FrameObserver observer_;
   bool camera_lost_ = false;
+  std::optional<std::uint64_t> last_index_;  ///< Of the last frame detected in.
   double last_time_ = 0.0;
   double outside_since_ = -1.0;
 };
