@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import json
 import math
+import re
 import subprocess
 from concurrent.futures import ThreadPoolExecutor
 
@@ -157,6 +158,47 @@ def test_simulate_command_runs_from_pixels(cli):
     assert json.loads(result.stdout)["outcome"] == "cleared"
     wrong = run(cli, "simulate", "kegelring", "--perception", "sonar")
     assert wrong.returncode == 2 and "--perception must be truth or vision, got sonar" in wrong.stderr
+
+
+def test_camera_options_are_refused_by_name_and_value(cli, ring):
+    for option, value, message in [
+        ("camera_jpeg", 101, "camera_jpeg must be a quality of 1 to 100, or 0 for none, got 101"),
+        ("camera_latency", -1, "camera_latency must be 0 to 30 frames, got -1"),
+        ("camera_fps", 0.0, "camera_fps must be within (0, 1000] frames per second"),
+    ]:
+        with pytest.raises(ValueError, match=re.escape(message)):
+            terraclean.simulate(ring, perception="vision", **{option: value})
+    wrong = run(cli, "simulate", "kegelring", "--perception", "vision", "--camera-jpeg", "101")
+    assert wrong.returncode == 2 and "--camera-jpeg must be a quality of 1 to 100, or 0 for none, got 101" in wrong.stderr
+
+
+def test_marker_height_is_a_scenario_field_checked_against_the_camera(ring):
+    document = ring.to_dict()
+    assert "marker_height" not in document["robot"], "written only when set"
+    document["robot"]["marker_height"] = 0.1
+    raised = terraclean.Scenario.from_dict(document)
+    assert raised.robot.marker_height == 0.1
+    assert raised.to_dict()["robot"]["marker_height"] == 0.1
+    document["robot"]["marker_height"] = -0.05
+    with pytest.raises(terraclean.ScenarioError, match=re.escape("/robot/marker_height: must be >= 0, got -0.05")):
+        terraclean.Scenario.from_dict(document)
+    document["robot"]["marker_height"] = 2.5
+    above = terraclean.Scenario.from_dict(document)
+    with pytest.raises(ValueError, match=re.escape("/robot/marker_height: must be below the camera's height")):
+        terraclean.simulate(above, perception="vision")
+
+
+def test_vision_with_every_camera_option_is_reproducible(ring):
+    """A raised marker, a frame of latency and JPEG on; the same seed gives the same run."""
+    document = ring.to_dict()
+    document["robot"]["marker_height"] = 0.1
+    raised = terraclean.Scenario.from_dict(document)
+    runs = [terraclean.simulate(raised, perception="vision", seed=5, camera_jpeg=80, camera_latency=1)
+            for _ in range(2)]
+    assert runs[0].outcome == "cleared", runs[0].reason
+    first, second = (json.loads(r.to_json()) for r in runs)
+    first.pop("wall_time"), second.pop("wall_time")
+    assert first == second
 
 
 def test_vision_clears_kegelring_in_two_minutes_for_nine_of_ten_seeds(ring):
