@@ -1,6 +1,7 @@
 #include "terraclean/behavior/sim_link.hpp"
 
 #include <chrono>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -35,9 +36,10 @@ RunResult simulate(const scenario::Scenario& scenario, const SimulateOptions& op
     options.camera.validate();
     const double camera_height = framing_camera(scenario, options.camera).pose().position.z();
     if (!(scenario.robot.marker_height < camera_height)) {
-      throw std::invalid_argument("/robot/marker_height: must be below the camera's height above the floor (" +
-                                  std::to_string(camera_height) + " m), got " +
-                                  std::to_string(scenario.robot.marker_height));
+      std::ostringstream message;
+      message << "/robot/marker_height: must be below the camera's height above the floor (" << camera_height
+              << " m), got " << scenario.robot.marker_height;
+      throw std::invalid_argument(message.str());
     }
   }
   sim::SimOptions sim_options;
