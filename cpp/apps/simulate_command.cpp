@@ -39,7 +39,7 @@ struct SimulateArguments {
   double camera_noise = 1.0;  // 0: clean, 1: moderate
   double camera_fps = 30.0;   // frames per simulated second
   int camera_latency = 1;     // frames
-  int camera_jpeg = 80;       // JPEG quality; 0: none
+  int camera_jpeg = 0;        // JPEG quality; 0: none (80 is an MJPEG stream's)
   std::string camera_video;
   bool draw_detections = false;
   bool realtime = false;
@@ -255,7 +255,7 @@ void add_simulate_command(CLI::App& app, int& status) {
                       "With vision: frame periods from taking a frame to the executive seeing it")
       ->capture_default_str();
   command->add_option("--camera-jpeg", args->camera_jpeg,
-                      "With vision: JPEG quality each frame goes through, as from an MJPEG stream (0: none)")
+                      "With vision: JPEG quality each frame goes through, as from an MJPEG stream, e.g. 80 (0: none)")
       ->capture_default_str();
   command->add_option("--camera-video", args->camera_video,
                       "With vision: record the camera's frames as an MP4 (25 frames per simulated second), which "

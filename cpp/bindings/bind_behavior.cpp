@@ -166,7 +166,7 @@ void bind_behavior(py::module_& m) {
       },
       "scenario"_a, py::kw_only(), "policy"_a = "primitive", "seed"_a = 0, "odometry_noise"_a = 0.0,
       "perception"_a = "truth", "camera_tilt"_a = 0.0, "camera_noise"_a = 1.0, "camera_fps"_a = 30.0,
-      "camera_latency"_a = 1, "camera_jpeg"_a = 80, "group_pushes"_a = true,
+      "camera_latency"_a = 1, "camera_jpeg"_a = 0, "group_pushes"_a = true,
       "contact_pushes"_a = py::none(),
       "Run the closed-loop executive (the paper's Algorithm 3, or another policy: extended, cost, minimal, naive, "
       "with C++ motion control) in the Box2D simulator until the territory is clear, nothing can be pushed, or "

@@ -206,8 +206,9 @@ TEST(CameraRealism, KegelringIsClearedFromPixelsWithEveryOptionOnTheSameWayTwice
   options.camera.tilt = 20.0 * std::numbers::pi / 180.0;
   options.camera.noise = vision::CameraNoise::scaled(2.0);
   ASSERT_EQ(options.camera.latency, 1);
-  ASSERT_EQ(options.camera.jpeg_quality, 80);
+  ASSERT_EQ(options.camera.jpeg_quality, 0) << "JPEG is off by default";
   ASSERT_EQ(options.camera.frame_rate, 30.0);
+  options.camera.jpeg_quality = 80;
   const RunResult first = simulate(ring, options);
   ASSERT_EQ(first.outcome, RunOutcome::cleared) << first.reason << "\n" << summarize(first);
   RunResult second = simulate(ring, options);

@@ -27,7 +27,10 @@ struct SimCameraOptions {
   vision::CameraNoise noise = vision::CameraNoise::moderate();
   double frame_rate = 30.0;     ///< Frames taken per second of simulated time [1/s], in (0, 1000].
   int latency = 1;              ///< Frame periods from taking a frame to delivering it, in [0, 30].
-  int jpeg_quality = 80;        ///< Each frame is JPEG-encoded and decoded at this quality, 1 to 100; 0: not.
+  /// Each frame is JPEG-encoded and decoded at this quality, 1 to 100, as
+  /// an MJPEG stream's are; 0 (the default): not, since at 1280x720 it costs
+  /// about 9 ms a frame, more than rendering and detection together.
+  int jpeg_quality = 0;
 
   /// Throws std::invalid_argument naming the field and the value if one is
   /// out of range (the noise included).
