@@ -2,10 +2,13 @@
 // A small valid scenario as JSON, for tests to break one rule at a time, and
 // scenarios built in code.
 
+#include <cmath>
 #include <initializer_list>
+#include <numbers>
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "terraclean/scenario/json.hpp"
 #include "terraclean/scenario/scenario.hpp"
 #include "terraclean/scenario/validate.hpp"
 
@@ -51,6 +54,24 @@ inline scenario::Scenario make_scenario(const geometry::ConvexRegion& territory,
   }
   scenario::require_valid(built, "test");
   return built;
+}
+
+/// Kegelring's robot inside a ring of 12 of its cans (centres 0.185 m from
+/// the robot) with no room to turn behind any of them: no push and no
+/// relocation meets the conditions.
+inline scenario::Scenario boxed_in_ring() {
+  scenario::Scenario layout = scenario::load_scenario("kegelring");
+  layout.objects.clear();
+  layout.robot.pose = {{0.0, 0.0}, 0.0};
+  for (int k = 0; k < 12; ++k) {
+    const double angle = 2.0 * std::numbers::pi * k / 12;
+    scenario::Object can;
+    can.id = "c" + std::to_string(k + 1);
+    can.position = {0.185 * std::cos(angle), 0.185 * std::sin(angle)};
+    can.radius = 0.035;
+    layout.objects.push_back(can);
+  }
+  return layout;
 }
 
 }  // namespace terraclean::test

@@ -7,6 +7,7 @@
 #include <numeric>
 #include <set>
 
+#include "env_fixtures.hpp"
 #include "terraclean/behavior/sim_link.hpp"
 #include "terraclean/env/env.hpp"
 #include "terraclean/scenario/generator.hpp"
@@ -187,22 +188,10 @@ TEST(EnvMacro, MaskedActionsNeverFailForAPlanningReason) {
   std::size_t steps = 0;
   for (std::uint64_t seed = 0; seed < 12; ++seed) {
     Env env({{random_kegelring(seed)}, std::nullopt}, macro_config());
-    env.reset(seed);
-    scenario::Rng rng(seed);
-    StepResult result;
-    while (!result.terminated && !result.truncated) {
-      const std::vector<std::uint8_t> mask = env.action_mask();
-      std::vector<std::size_t> allowed;
-      for (std::size_t a = 0; a < mask.size(); ++a) {
-        if (mask[a]) allowed.push_back(a);
-      }
-      ASSERT_FALSE(allowed.empty());
-      const std::size_t action = allowed[rng.below(allowed.size())];
-      result = env.step_macro(action);
-      ++steps;
+    steps += test::random_masked_episode(env, seed, [&](std::size_t action, const StepResult& result) {
       EXPECT_FALSE(planning_failures.contains(result.macro_failure))
           << "seed " << seed << " action " << action << ": " << result.macro_failure;
-    }
+    });
   }
   EXPECT_GT(steps, 50u);
 }

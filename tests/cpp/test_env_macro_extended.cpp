@@ -11,11 +11,12 @@
 #include <set>
 #include <string>
 
+#include "env_fixtures.hpp"
+#include "scenario_fixtures.hpp"
 #include "terraclean/behavior/policy.hpp"
 #include "terraclean/env/env.hpp"
 #include "terraclean/scenario/generator.hpp"
 #include "terraclean/scenario/json.hpp"
-#include "terraclean/scenario/rng.hpp"
 
 namespace terraclean::env {
 namespace {
@@ -56,23 +57,6 @@ scenario::Scenario ring(std::uint64_t seed, int cans) {
   options.territory_size = 0.6;
   options.robot_gap = 0.02;
   return scenario::generate(options);
-}
-
-/// The robot inside a ring of 12 cans with no room to turn behind any of
-/// them: no push and no relocation meets the conditions.
-scenario::Scenario boxed() {
-  scenario::Scenario layout = scenario::load_scenario("kegelring");
-  layout.objects.clear();
-  layout.robot.pose = {{0.0, 0.0}, 0.0};
-  for (int k = 0; k < 12; ++k) {
-    const double angle = 2.0 * std::numbers::pi * k / 12;
-    scenario::Object can;
-    can.id = "c" + std::to_string(k + 1);
-    can.position = {0.185 * std::cos(angle), 0.185 * std::sin(angle)};
-    can.radius = 0.035;
-    layout.objects.push_back(can);
-  }
-  return layout;
 }
 
 const std::set<std::string> kPlanningFailures{"no_clear_corridor", "start_outside", "start_blocked", "no_path"};
@@ -194,7 +178,7 @@ TEST(EnvMacroExtended, TheExtendedPolicysActionsClearThePapersFailureCases) {
 TEST(EnvMacroExtended, ContactPushesOnlyWhereNoOutPushExistsAndWithinTheirBudget) {
   EnvConfig config = extended_config();
   config.executive.contact_pushes = 1;
-  Env env({{boxed()}, std::nullopt}, config);
+  Env env({{test::boxed_in_ring()}, std::nullopt}, config);
   env.reset(0);
   std::vector<std::uint8_t> mask = env.action_mask();
   for (std::size_t action = 0; action < mask.size(); ++action) {
@@ -216,7 +200,7 @@ TEST(EnvMacroExtended, ContactPushesOnlyWhereNoOutPushExistsAndWithinTheirBudget
         EXPECT_EQ(mask[a], 0) << "the budget of one is spent, action " << a;
       }
     }
-    Env again({{boxed()}, std::nullopt}, config);
+    Env again({{test::boxed_in_ring()}, std::nullopt}, config);
     again.reset(0);
     again.step_macro(*action);
     const StepResult spent = again.step_macro(*action);
@@ -230,23 +214,11 @@ TEST(EnvMacroExtended, MaskedActionsNeverFailForAPlanningReason) {
   std::size_t steps = 0;
   for (std::uint64_t seed = 0; seed < 6; ++seed) {
     Env env({{ring(seed, 10)}, std::nullopt}, extended_config());
-    env.reset(seed);
-    scenario::Rng rng(seed);
-    StepResult result;
-    while (!result.terminated && !result.truncated) {
-      const std::vector<std::uint8_t> mask = env.action_mask();
-      std::vector<std::size_t> allowed;
-      for (std::size_t a = 0; a < mask.size(); ++a) {
-        if (mask[a]) allowed.push_back(a);
-      }
-      ASSERT_FALSE(allowed.empty());
-      const std::size_t action = allowed[rng.below(allowed.size())];
-      result = env.step_macro(action);
-      ++steps;
+    steps += test::random_masked_episode(env, seed, [&](std::size_t action, const StepResult& result) {
       EXPECT_FALSE(kPlanningFailures.contains(result.macro_failure) || kClosedKinds.contains(result.macro_failure) ||
                    result.macro_failure == "object_absent")
           << "seed " << seed << " action " << action << ": " << result.macro_failure;
-    }
+    });
   }
   EXPECT_GT(steps, 30u);
 }

@@ -162,19 +162,7 @@ TEST(ExtendedPlanner, TheSamePlanEveryTime) {
 }
 
 TEST(ExtendedPlanner, ALockedLayoutIsImpossibleWithNothingToSearch) {
-  // The robot inside a ring of 12 cans with no room to turn behind any of
-  // them: no push and no relocation meets the conditions.
-  scenario::Scenario boxed = scenario::load_scenario("kegelring");
-  boxed.objects.clear();
-  boxed.robot.pose = {{0.0, 0.0}, 0.0};
-  for (int k = 0; k < 12; ++k) {
-    const double angle = 2.0 * std::numbers::pi * k / 12;
-    scenario::Object can;
-    can.id = "c" + std::to_string(k + 1);
-    can.position = {0.185 * std::cos(angle), 0.185 * std::sin(angle)};
-    can.radius = 0.035;
-    boxed.objects.push_back(can);
-  }
+  const scenario::Scenario boxed = test::boxed_in_ring();
   const Plan plan = test::checked_plan(boxed, extended());
   EXPECT_EQ(plan.outcome, Outcome::impossible);
   EXPECT_EQ(plan.pushes.size(), 0u);
