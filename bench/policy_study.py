@@ -41,20 +41,6 @@ SCRIPTED = ("primitive", "extended", "ordered", "extended-macro", "ordered-macro
 TRAINING_SEEDS = 1_100_000
 
 
-def paired(table: pd.DataFrame, reference: str) -> pd.DataFrame:
-    """Mean time to clear per policy over the episodes every policy cleared."""
-    cleared = table[table["outcome"] == "cleared"]
-    policies = table["policy"].nunique()
-    counts = cleared.groupby(["scenario", "seed"])["policy"].nunique()
-    common = counts[counts == policies].index
-    rows = cleared.set_index(["scenario", "seed"]).loc[common].reset_index() if len(common) else cleared.iloc[:0]
-    means = rows.groupby("policy", sort=False)["sim_time"].mean()
-    result = pd.DataFrame({"paired_episodes": len(common), "paired_mean_time": means})
-    if reference in result.index:
-        result["ratio_to_" + reference] = result["paired_mean_time"] / result.loc[reference, "paired_mean_time"]
-    return result.reset_index()
-
-
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--episodes", type=int, default=10, help="episodes per scenario of each sweep (default: 10)")
@@ -86,7 +72,7 @@ def main(argv: list[str] | None = None) -> int:
     summaries = {}
     for sweep, part in table.groupby("sweep", sort=False):
         summary = report.summary(part).set_index("policy")
-        pairs = paired(part, "primitive").set_index("policy")
+        pairs = report.paired_times(part, "primitive").set_index("policy")
         summaries[sweep] = summary.join(pairs)
         print(f"\n== sweep {sweep}: paired times (episodes every policy cleared) ==")
         print(pairs.to_string(float_format=lambda v: f"{v:.3f}"))

@@ -340,6 +340,21 @@ def test_compare_summarises_each_sweep(tmp_path, capsys):
     assert picture.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
 
 
+def test_paired_times_compare_on_the_episodes_every_policy_cleared():
+    from terraclean.experiments import report
+
+    rows = [("a", "s1", 1, "cleared", 10.0), ("b", "s1", 1, "cleared", 20.0),
+            ("a", "s1", 2, "cleared", 30.0), ("b", "s1", 2, "time_limit", 120.0),
+            ("a", "s2", 1, "cleared", 14.0), ("b", "s2", 1, "cleared", 12.0)]
+    table = pd.DataFrame(rows, columns=["policy", "scenario", "seed", "outcome", "sim_time"])
+    assert sorted(report.paired_episodes(table)["sim_time"]) == [10.0, 12.0, 14.0, 20.0]
+    paired = report.paired_times(table, "a").set_index("policy")
+    assert paired["paired_episodes"].tolist() == [2, 2]
+    assert paired.loc["a", "paired_mean_time"] == 12.0 and paired.loc["b", "paired_mean_time"] == 16.0
+    assert paired.loc["b", "ratio_to_a"] == pytest.approx(16.0 / 12.0)
+    assert report.paired_times(table[table["seed"] == 2]).empty, "no episode cleared by both"
+
+
 def test_compare_defaults_are_the_studys():
     arguments = compare.parser().parse_args([])
     assert arguments.policies == "primitive,extended,ordered,naive,random,ppo"

@@ -10,7 +10,8 @@ from typing import Iterable
 import numpy as np
 import pandas as pd
 
-__all__ = ["wilson_interval", "x_axis", "summary", "summary_by", "format_summary", "plot", "SUMMARY_COLUMNS"]
+__all__ = ["wilson_interval", "x_axis", "summary", "summary_by", "paired_episodes", "paired_times", "format_summary", "plot",
+           "SUMMARY_COLUMNS"]
 
 _Z95 = 1.959963984540054
 
@@ -79,6 +80,29 @@ def summary_by(table: pd.DataFrame, columns: Iterable[str]) -> pd.DataFrame:
 def summary(table: pd.DataFrame) -> pd.DataFrame:
     """``summary_by`` per policy, in the table's order."""
     return summary_by(table, ["policy"])
+
+
+def paired_episodes(table: pd.DataFrame) -> pd.DataFrame:
+    """The rows of the episodes (scenario, seed) that every policy of
+    ``table`` cleared."""
+    cleared = table[table["outcome"] == "cleared"]
+    counts = cleared.groupby(["scenario", "seed"])["policy"].nunique()
+    common = counts[counts == table["policy"].nunique()].index
+    return cleared.set_index(["scenario", "seed"]).loc[common].reset_index() if len(common) else cleared.iloc[:0]
+
+
+def paired_times(table: pd.DataFrame, reference: str | None = None) -> pd.DataFrame:
+    """Per policy, the mean time to clear over the episodes that every policy
+    of ``table`` cleared (``paired_episodes``), and with ``reference`` its
+    ratio to that policy's: the fair comparison of speed, since a policy that
+    clears more layouts also clears harder ones."""
+    rows = paired_episodes(table)
+    means = rows.groupby("policy", sort=False)["sim_time"].mean()
+    episodes = rows.groupby(["scenario", "seed"]).ngroups
+    result = pd.DataFrame({"paired_episodes": episodes, "paired_mean_time": means})
+    if reference is not None and reference in result.index:
+        result["ratio_to_" + reference] = result["paired_mean_time"] / result.loc[reference, "paired_mean_time"]
+    return result.reset_index()
 
 
 #: The per-policy summary's columns, as format_summary prints them.
