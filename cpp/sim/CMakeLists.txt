@@ -1,4 +1,5 @@
 add_library(terraclean_sim
+  src/box2d_timer.cpp
   src/motor_model.cpp
   src/simulator.cpp)
 add_library(terraclean::sim ALIAS terraclean_sim)

@@ -34,3 +34,8 @@ if(TARGET test_vision AND TARGET terraclean_cli)
   target_compile_definitions(test_vision PRIVATE TERRACLEAN_CLI="$<TARGET_FILE:terraclean_cli>")
   add_dependencies(test_vision terraclean_cli)
 endif()
+
+# The sim tests also reach Box2D itself, to check its timer's replacement.
+if(TARGET test_sim)
+  target_link_libraries(test_sim PRIVATE box2d::box2d)
+endif()

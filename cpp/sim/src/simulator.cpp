@@ -34,6 +34,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "box2d_timer.hpp"
 #include "motor_model.hpp"
 #include "terraclean/geometry/oriented_rect.hpp"
 #include "terraclean/geometry/separation.hpp"
@@ -102,6 +103,7 @@ class Simulator::World : public b2ContactListener {
 
 Simulator::World::World(const scenario::Scenario& s, const SimOptions& o)
     : scenario(s), options(o), rng(o.seed), odometry(s.robot.pose) {
+  detail::keep_box2d_timer();
   if (!(scenario.physics.time_step > 0.0)) {
     throw std::invalid_argument("Simulator: physics.time_step must be > 0");
   }
