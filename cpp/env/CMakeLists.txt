@@ -2,12 +2,13 @@ add_library(terraclean_env
   src/env.cpp
   src/macro.cpp
   src/primitive_controller.cpp
+  src/task_pool.cpp
   src/vector_env.cpp)
 add_library(terraclean::env ALIAS terraclean_env)
 target_include_directories(terraclean_env PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(terraclean_env PUBLIC terraclean::sim terraclean::scenario terraclean::behavior
   PRIVATE terraclean::render)
 terraclean_target_defaults(terraclean_env)
-# VectorEnv's worker threads.
+# TaskPool's worker threads.
 find_package(Threads REQUIRED)
 target_link_libraries(terraclean_env PRIVATE Threads::Threads)

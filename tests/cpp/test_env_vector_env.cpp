@@ -127,10 +127,14 @@ class Reference {
 double left_speed(std::size_t i, int k) { return std::sin(0.1 * k + static_cast<double>(i)); }
 double right_speed(std::size_t i, int k) { return std::cos(0.07 * k + 2.0 * static_cast<double>(i)); }
 
+/// How run_velocity steps: step(), or start_step() and finish_step().
+enum class Stepping { whole, in_halves };
+
 /// Steps a velocity-mode VectorEnv of n envs and `threads` threads for
 /// `steps` steps against n single envs; returns every batch and counts the
 /// autoresets.
-std::vector<Batch> run_velocity(std::size_t n, std::size_t threads, int steps, int* autoresets = nullptr) {
+std::vector<Batch> run_velocity(std::size_t n, std::size_t threads, int steps, int* autoresets = nullptr,
+                                Stepping stepping = Stepping::whole) {
   const ScenarioSource source = short_rings();
   VectorEnv vector(source, {}, n, threads);
   Reference reference(source, {}, n);
@@ -158,7 +162,20 @@ std::vector<Batch> run_velocity(std::size_t n, std::size_t threads, int steps, i
       autoreset_seeds[i] = seeds.next_u64();
     }
     Batch stepped(vector);
-    vector.step(speeds, autoreset_seeds, stepped.outputs());
+    if (stepping == Stepping::whole) {
+      vector.step(speeds, autoreset_seeds, stepped.outputs());
+    } else {
+      vector.start_step(speeds, autoreset_seeds, stepped.outputs());
+      EXPECT_TRUE(vector.step_started());
+      // The inputs were copied: the caller may reuse its buffers at once.
+      std::fill(speeds.begin(), speeds.end(), 0.0);
+      vector.finish_step();
+      EXPECT_FALSE(vector.step_started());
+      for (std::size_t i = 0; i < n; ++i) {
+        speeds[2 * i] = left_speed(i, k);
+        speeds[2 * i + 1] = right_speed(i, k);
+      }
+    }
     for (std::size_t i = 0; i < n; ++i) {
       const std::string where = "step " + std::to_string(k) + ", env " + std::to_string(i);
       resets += reference.expect_row(i, autoreset_seeds[i], stepped, where,
@@ -192,6 +209,57 @@ TEST(VectorEnv, ResultsDoNotDependOnTheThreadCount) {
   const std::vector<Batch> one = run_velocity(4, 1, 200);
   EXPECT_TRUE(one == run_velocity(4, 2, 200));
   EXPECT_TRUE(one == run_velocity(4, 4, 200));
+}
+
+TEST(VectorEnv, StepsStartedAndFinishedMatchSingleEnvsWhateverTheThreadCount) {
+  int autoresets = 0;
+  const std::vector<Batch> halves = run_velocity(4, 2, 200, &autoresets, Stepping::in_halves);
+  EXPECT_GE(autoresets, 4 * 6);
+  EXPECT_TRUE(halves == run_velocity(4, 1, 200));
+  EXPECT_TRUE(halves == run_velocity(4, 1, 200, nullptr, Stepping::in_halves));
+  EXPECT_TRUE(halves == run_velocity(4, 3, 200, nullptr, Stepping::in_halves));
+}
+
+TEST(VectorEnv, OtherCallsWhileAStepRunsAreRefused) {
+  const ScenarioSource source = short_rings();
+  VectorEnv vector(source, {}, 3, 2);
+  Batch batch(vector);
+  const std::vector<std::uint64_t> seeds{1, 2, 3};
+  EXPECT_THROW(vector.finish_step(), std::logic_error);  // nothing started
+  vector.reset(seeds, batch.outputs());
+  const std::vector<double> speeds(6, 0.5);
+  vector.start_step(speeds, seeds, batch.outputs());
+  EXPECT_THROW(vector.start_step(speeds, seeds, batch.outputs()), std::logic_error);
+  EXPECT_THROW(vector.step(speeds, seeds, batch.outputs()), std::logic_error);
+  EXPECT_THROW(vector.reset(seeds, batch.outputs()), std::logic_error);
+  vector.finish_step();
+  EXPECT_THROW(vector.finish_step(), std::logic_error);
+  EXPECT_GT(batch.sim_time[0], 0.0);
+}
+
+TEST(VectorEnv, AStepLeftStartedIsFinishedBeforeTheEnvGoes) {
+  std::vector<double> sim_time(2, -1.0);  // outlives the env, as start_step() asks
+  {
+    VectorEnv vector(short_rings(), {}, 2, 2);
+    const std::vector<std::uint64_t> seeds{1, 2};
+    vector.reset(seeds, {});
+    vector.start_step(std::vector<double>(4, 0.5), seeds, {.sim_time = sim_time});
+  }
+  EXPECT_GT(sim_time[0], 0.0);
+  EXPECT_GT(sim_time[1], 0.0);
+}
+
+TEST(VectorEnv, BadArgumentsOfAStartedStepThrowBeforeAnyEnvRuns) {
+  const ScenarioSource source = short_rings();
+  VectorEnv vector(source, {}, 2, 2);
+  Batch batch(vector);
+  const std::vector<std::uint64_t> seeds{1, 2};
+  EXPECT_THROW(vector.start_step(std::vector<double>(4, 0.1), seeds, batch.outputs()), std::logic_error);  // no reset
+  vector.reset(seeds, batch.outputs());
+  EXPECT_THROW(vector.start_step(std::vector<double>(3, 0.1), seeds, batch.outputs()), std::invalid_argument);
+  EXPECT_FALSE(vector.step_started());
+  EXPECT_THROW(vector.start_step_macro(std::vector<std::int64_t>{0, 0}, seeds, batch.outputs()), std::logic_error);
+  EXPECT_FALSE(vector.step_started());
 }
 
 TEST(VectorEnv, WorkersThatFellAsleepBetweenBatchesWakeUp) {
@@ -423,7 +491,8 @@ std::int64_t pick(const std::vector<std::uint8_t>& mask, scenario::Rng& random) 
   return static_cast<std::int64_t>(start);
 }
 
-std::vector<Batch> run_macro(std::size_t n, std::size_t threads, int steps, int* autoresets) {
+std::vector<Batch> run_macro(std::size_t n, std::size_t threads, int steps, int* autoresets,
+                             Stepping stepping = Stepping::whole) {
   const ScenarioSource source = short_rings();
   VectorEnv vector(source, macro_config(), n, threads);
   Reference reference(source, macro_config(), n);
@@ -454,7 +523,13 @@ std::vector<Batch> run_macro(std::size_t n, std::size_t threads, int steps, int*
       seeds[i] = random.next_u64();
     }
     Batch stepped(vector);
-    vector.step_macro(actions, seeds, stepped.outputs());
+    if (stepping == Stepping::whole) {
+      vector.step_macro(actions, seeds, stepped.outputs());
+    } else {
+      vector.start_step_macro(actions, seeds, stepped.outputs());
+      EXPECT_THROW(vector.action_masks(masks), std::logic_error);
+      vector.finish_step();
+    }
     for (std::size_t i = 0; i < n; ++i) {
       resets += reference.expect_row(i, seeds[i], stepped, "step " + std::to_string(k) + ", env " + std::to_string(i),
                                      [&](Env& e) { return e.step_macro(static_cast<std::size_t>(actions[i])); });
@@ -470,6 +545,7 @@ TEST(VectorEnvMacro, MatchesSingleEnvsAndDoesNotDependOnTheThreadCount) {
   const std::vector<Batch> one = run_macro(3, 1, 20, &autoresets);
   EXPECT_GT(autoresets, 0);  // macros are long: 2 to 3 s episodes end within a few steps
   EXPECT_TRUE(one == run_macro(3, 2, 20, &autoresets));
+  EXPECT_TRUE(one == run_macro(3, 2, 20, &autoresets, Stepping::in_halves));
 }
 
 TEST(VectorEnvMacro, ActionsOutsideTheRangeAreNamed) {

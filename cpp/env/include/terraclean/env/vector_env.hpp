@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "terraclean/env/env.hpp"
+#include "terraclean/env/task_pool.hpp"
 
 namespace terraclean::env {
 
@@ -47,16 +48,18 @@ struct VectorOutputs {
 };
 
 /// N Envs built from one ScenarioSource and EnvConfig, and the threads that
-/// step them: the calling thread and num_threads - 1 workers (with one
-/// thread, everything runs in the calling thread). Each thread steps its own
-/// contiguous share of the envs, batch after batch, so that their state
-/// stays in its core's caches, and then takes over what is left of the
-/// others' shares, so that a slow env (a long macro) or a late thread does
-/// not hold up the batch. Between batches a worker spins for at most 100
-/// microseconds (waking a sleeping thread takes about as long as a batch of
-/// velocity steps), then sleeps on a condition variable; it does not spin
-/// at all while the batches come further apart than that. Envs that are not
-/// stepped cost no CPU.
+/// step them: a TaskPool of the calling thread and num_threads - 1 workers
+/// (with one thread, everything runs in the calling thread). Each thread
+/// steps its own contiguous share of the envs, batch after batch, so that
+/// their state stays in its core's caches, and then takes over what is left
+/// of the others' shares, so that a slow env (a long macro) or a late
+/// thread does not hold up the batch. Envs that are not stepped cost no CPU.
+///
+/// A step can also run asynchronously, as EnvPool's send and recv do:
+/// start_step() hands the batch to the workers and returns at once, the
+/// caller works meanwhile (a policy's forward pass), and finish_step() takes
+/// the envs no worker has started and waits for the rest. The results are
+/// those of step(), bit for bit.
 ///
 /// Env i keeps its own episode: reset() and the autoreset seeds choose it,
 /// as Env::reset() does. An exception thrown by an env inside a batch is
@@ -70,7 +73,8 @@ class VectorEnv {
   /// what Env's constructor throws for a bad source or config. num_threads
   /// is capped at num_envs.
   VectorEnv(ScenarioSource source, const EnvConfig& config, std::size_t num_envs, std::size_t num_threads);
-  /// Stops and joins the worker threads.
+  /// Finishes a started step (its `out` must still be valid), then stops
+  /// and joins the worker threads.
   ~VectorEnv();
   VectorEnv(const VectorEnv&) = delete;
   VectorEnv& operator=(const VectorEnv&) = delete;
@@ -78,7 +82,7 @@ class VectorEnv {
   /// N: the number of envs.
   std::size_t size() const { return envs_.size(); }
   /// Threads that step the envs, the calling thread included.
-  std::size_t threads() const { return threads_; }
+  std::size_t threads() const { return pool_->threads(); }
   const EnvConfig& config() const { return config_; }
   const ObservationLayout& layout() const { return envs_.front().layout(); }
   std::size_t observation_size() const { return layout().size(); }
@@ -115,6 +119,22 @@ class VectorEnv {
   void step_macro(std::span<const std::int64_t> actions, std::span<const std::uint64_t> autoreset_seeds,
                   const VectorOutputs& out);
 
+  /// step() and step_macro() in two halves: start_*() checks the arguments
+  /// (throwing as step() does, before any env runs), copies the actions and
+  /// seeds, and returns while the workers step the envs; `out` must stay
+  /// valid, and unread, until finish_step(). finish_step() returns when the
+  /// batch is done and rethrows an env's exception as step() does. Any other
+  /// call between the two throws std::logic_error; so does finish_step()
+  /// without a started step. With one thread, finish_step() does all the
+  /// work.
+  void start_step(std::span<const double> wheel_speeds, std::span<const std::uint64_t> autoreset_seeds,
+                  const VectorOutputs& out);
+  void start_step_macro(std::span<const std::int64_t> actions, std::span<const std::uint64_t> autoreset_seeds,
+                        const VectorOutputs& out);
+  void finish_step();
+  /// True between start_step() (or start_step_macro()) and finish_step().
+  bool step_started() const;
+
   /// One flag per env: 1 where the previous step ended the episode, so that
   /// the next step resets the env.
   std::span<const std::uint8_t> autoreset_pending() const { return pending_; }
@@ -125,16 +145,31 @@ class VectorEnv {
   void action_masks(std::span<std::uint8_t> masks);
 
  private:
-  class Pool;
+  /// What a batch does for each env.
+  enum class BatchKind { reset, step, step_macro, masks };
+  struct Batch {
+    BatchKind kind = BatchKind::reset;
+    VectorOutputs out;
+  };
 
-  /// Calls task(i) for every env i in the threads and returns when all are
-  /// done; rethrows the exception of the lowest-numbered env that threw.
-  template <class Task>
-  void for_each_env(const Task& task);
-  void run(void (*call)(const void*, std::size_t), const void* task);
+  /// Hands batch `kind` to the pool; its inputs are in the members below.
+  void start_batch(BatchKind kind, const VectorOutputs& out);
+  /// Waits for the started batch; rethrows the exception of the
+  /// lowest-numbered env that threw.
+  void finish_batch();
+  void run_batch(BatchKind kind, const VectorOutputs& out);
+  /// The started batch's work for env i; an exception goes to errors_[i].
+  void run_task(std::size_t i);
+  /// Checks a step's arguments and copies them for the batch.
+  void prepare_step(std::span<const double> wheel_speeds, std::span<const std::uint64_t> autoreset_seeds,
+                    const VectorOutputs& out);
+  void prepare_step_macro(std::span<const std::int64_t> actions, std::span<const std::uint64_t> autoreset_seeds,
+                          const VectorOutputs& out);
   void check_index(std::size_t i) const;
   void check_outputs(const VectorOutputs& out) const;
   void check_started(const char* what) const;
+  /// Throws std::logic_error naming `what` while a started step runs.
+  void check_not_started(const char* what) const;
   /// Resets env i with `seed` and writes its row.
   void reset_one(std::size_t i, std::uint64_t seed, const VectorOutputs& out);
   /// Copies env i's Env::image() into its row of out.images.
@@ -144,12 +179,18 @@ class VectorEnv {
 
   EnvConfig config_;
   std::vector<Env> envs_;
-  std::size_t threads_ = 1;
   std::vector<std::uint8_t> pending_;
   bool started_ = false;
   std::vector<std::exception_ptr> errors_;
   std::mutex call_mutex_;
-  std::unique_ptr<Pool> pool_;
+  // The inputs of the batch that runs, copied so that the caller's may go.
+  Batch batch_;
+  std::vector<std::uint64_t> seeds_;         ///< N: reset or autoreset seeds.
+  std::vector<std::uint8_t> reset_mask_;     ///< N, or empty for every env.
+  std::vector<double> wheel_speeds_;         ///< N x 2.
+  std::vector<std::int64_t> macro_actions_;  ///< N.
+  std::span<std::uint8_t> masks_;            ///< N x action_count(), for action_masks().
+  std::unique_ptr<TaskPool> pool_;
 };
 
 }  // namespace terraclean::env
