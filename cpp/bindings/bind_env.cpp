@@ -60,6 +60,30 @@ py::tuple step_tuple(const env::StepResult& result, py::dict info) {
   return py::make_tuple(to_array(result.observation), result.reward, result.terminated, result.truncated, info);
 }
 
+/// A velocity action's left and right wheel speeds: an array of shape (2,),
+/// read in place when it is float32 (the action space's dtype), converted
+/// to float64 first otherwise. Raises ValueError for another shape, a value
+/// that is not numeric, or a speed that is not finite.
+std::array<double, 2> wheel_speeds(const py::handle& action) {
+  const auto read = [&](const auto& array) -> std::array<double, 2> {
+    if (!array || array.ndim() != 1 || array.shape(0) != 2) {
+      throw py::value_error("action must have shape (2,) (left and right wheel speeds in [-1, 1]), got " +
+                            py::repr(action).cast<std::string>());
+    }
+    const auto values = array.template unchecked<1>();
+    const std::array<double, 2> speeds{static_cast<double>(values(0)), static_cast<double>(values(1))};
+    if (!std::isfinite(speeds[0]) || !std::isfinite(speeds[1])) {
+      throw py::value_error("action must be finite, got [" + std::to_string(speeds[0]) + ", " +
+                            std::to_string(speeds[1]) + "]");
+    }
+    return speeds;
+  };
+  if (py::isinstance<py::array_t<float>>(action)) {
+    return read(py::reinterpret_borrow<py::array_t<float>>(action));
+  }
+  return read(py::array_t<double, py::array::forcecast>::ensure(action));
+}
+
 /// A macro action from Python: an integer (a Python int or a NumPy integer
 /// scalar or 0-d array) in [0, count).
 std::size_t macro_action(const py::handle& action, std::size_t count) {
@@ -139,18 +163,8 @@ void bind_env(py::module_& m) {
           "seed"_a)
       .def(
           "step",
-          [](env::Env& e, const py::array_t<double, py::array::c_style | py::array::forcecast>& action) {
-            if (action.ndim() != 1 || action.shape(0) != 2) {
-              throw py::value_error("action must have shape (2,) (left and right wheel speeds in [-1, 1]), got " +
-                                    std::to_string(action.ndim()) + " dimensions of " +
-                                    std::to_string(action.size()) + " values");
-            }
-            const double left = action.at(0);
-            const double right = action.at(1);
-            if (!std::isfinite(left) || !std::isfinite(right)) {
-              throw py::value_error("action must be finite, got [" + std::to_string(left) + ", " +
-                                    std::to_string(right) + "]");
-            }
+          [](env::Env& e, const py::handle& action) {
+            const auto [left, right] = wheel_speeds(action);
             env::StepResult result;
             {
               py::gil_scoped_release release;

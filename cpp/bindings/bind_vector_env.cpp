@@ -222,10 +222,52 @@ bool image_observations(const std::string& observation) {
   return observation == "image";
 }
 
+/// The VectorEnv that Python holds, with the arrays of a step that send()
+/// started and recv() has not collected yet.
+struct BoundVectorEnv {
+  // Declared first, so destroyed last: the env finishes a started step,
+  // which writes into these arrays, before it goes.
+  std::unique_ptr<BatchArrays> sent;
+  std::unique_ptr<env::VectorEnv> v;
+};
+
+/// A step's (observations, rewards, terminated, truncated, info).
+py::tuple step_tuple(const BatchArrays& batch, bool macro) {
+  return py::make_tuple(batch.observation(), batch.rewards, batch.terminated, batch.truncated, batch.info(macro));
+}
+
+/// Checks a step's actions and seeds and starts it: the C++ inputs of
+/// VectorEnv::start_step() or start_step_macro(), which copy them.
+void start(env::VectorEnv& v, const py::handle& actions, const py::handle& autoreset_seeds, BatchArrays& batch) {
+  const Seeds seeds = per_env<Seeds>(autoreset_seeds, v.size(), "autoreset_seeds");
+  if (macro_mode(v)) {
+    const Integers indices = macro_actions(actions, v.size(), v.action_count());
+    py::gil_scoped_release release;
+    v.start_step_macro({indices.data(), v.size()}, {seeds.data(), v.size()}, batch.outputs);
+  } else {
+    const std::vector<double> speeds = wheel_actions(actions, v.size());
+    py::gil_scoped_release release;
+    v.start_step(speeds, {seeds.data(), v.size()}, batch.outputs);
+  }
+}
+
+/// Waits for the started step without the GIL.
+void finish(env::VectorEnv& v) {
+  py::gil_scoped_release release;
+  v.finish_step();
+}
+
+/// Raises RuntimeError when send() started a step that recv() did not collect.
+void check_not_sent(const BoundVectorEnv& b, const char* what) {
+  if (b.sent) {
+    throw std::runtime_error(std::string(what) + "() while a step started by send() runs: call recv() first");
+  }
+}
+
 }  // namespace
 
 void bind_vector_env(py::module_& m) {
-  py::class_<env::VectorEnv>(m, "VectorEnv",
+  py::class_<BoundVectorEnv>(m, "VectorEnv",
                              "num_envs C++ envs (terraclean.vector's core) stepped by num_threads C++ threads with "
                              "the GIL released; an env whose episode ended is reset on its next step (NEXT_STEP).")
       .def(py::init([](const std::vector<scenario::Scenario>& scenarios, const py::object& generator,
@@ -233,22 +275,25 @@ void bind_vector_env(py::module_& m) {
              env::ScenarioSource source = scenario_source(scenarios, generator);
              const env::EnvConfig config = env_config(settings);
              py::gil_scoped_release release;
-             return std::make_unique<env::VectorEnv>(std::move(source), config, num_envs, num_threads);
+             auto bound = std::make_unique<BoundVectorEnv>();
+             bound->v = std::make_unique<env::VectorEnv>(std::move(source), config, num_envs, num_threads);
+             return bound;
            }),
            "scenarios"_a, "generator"_a = py::none(), py::kw_only(), "num_envs"_a, "num_threads"_a = 1,
            "Takes Env's arguments (scenarios, generator, and EnvConfig's fields as keywords), and num_envs and "
            "num_threads (capped at num_envs; 1 steps the envs in the calling thread).")
-      .def_property_readonly("num_envs", &env::VectorEnv::size)
-      .def_property_readonly("num_threads", &env::VectorEnv::threads)
-      .def_property_readonly("action_mode", [](const env::VectorEnv& v) { return macro_mode(v) ? "macro" : "velocity"; })
-      .def_property_readonly("action_count", &env::VectorEnv::action_count)
-      .def_property_readonly("image_shape", [](const env::VectorEnv& v) {
-        return py::make_tuple(v.config().image_height, v.config().image_width, 3);
+      .def_property_readonly("num_envs", [](const BoundVectorEnv& b) { return b.v->size(); })
+      .def_property_readonly("num_threads", [](const BoundVectorEnv& b) { return b.v->threads(); })
+      .def_property_readonly("action_mode",
+                             [](const BoundVectorEnv& b) { return macro_mode(*b.v) ? "macro" : "velocity"; })
+      .def_property_readonly("action_count", [](const BoundVectorEnv& b) { return b.v->action_count(); })
+      .def_property_readonly("image_shape", [](const BoundVectorEnv& b) {
+        return py::make_tuple(b.v->config().image_height, b.v->config().image_width, 3);
       })
-      .def_property_readonly("observation_names", [](const env::VectorEnv& v) { return v.layout().names; })
+      .def_property_readonly("observation_names", [](const BoundVectorEnv& b) { return b.v->layout().names; })
       .def_property_readonly("autoreset_pending",
-                             [](const env::VectorEnv& v) {
-                               const auto pending = v.autoreset_pending();
+                             [](const BoundVectorEnv& b) {
+                               const auto pending = b.v->autoreset_pending();
                                py::array_t<bool> flags(static_cast<py::ssize_t>(pending.size()));
                                std::transform(pending.begin(), pending.end(), flags.mutable_data(),
                                               [](std::uint8_t f) { return f != 0; });
@@ -256,9 +301,9 @@ void bind_vector_env(py::module_& m) {
                              },
                              "One bool per env: True where the next step resets the env (its episode ended).")
       .def_property_readonly("autoreset_envs",
-                             [](const env::VectorEnv& v) {
+                             [](const BoundVectorEnv& b) {
                                py::list envs;
-                               const auto pending = v.autoreset_pending();
+                               const auto pending = b.v->autoreset_pending();
                                for (std::size_t i = 0; i < pending.size(); ++i) {
                                  if (pending[i] != 0) {
                                    envs.append(i);
@@ -268,12 +313,19 @@ void bind_vector_env(py::module_& m) {
                              },
                              "The indices of the envs that the next step resets, as a list.")
       .def(
-          "env", [](env::VectorEnv& v, std::size_t i) -> env::Env& { return v.env(i); }, "i"_a,
+          "env",
+          [](BoundVectorEnv& b, std::size_t i) -> env::Env& {
+            check_not_sent(b, "env");
+            return b.v->env(i);
+          },
+          "i"_a,
           py::return_value_policy::reference_internal,
           "Env i (a terraclean._core.Env), e.g. to render it; not to be stepped on its own.")
       .def(
           "reset",
-          [](env::VectorEnv& v, const py::handle& seeds, const py::object& mask, const std::string& observation) {
+          [](BoundVectorEnv& b, const py::handle& seeds, const py::object& mask, const std::string& observation) {
+            check_not_sent(b, "reset");
+            env::VectorEnv& v = *b.v;
             const bool images = image_observations(observation);
             const Seeds seed_array = per_env<Seeds>(seeds, v.size(), "seeds");
             BatchArrays batch(v, images, false);
@@ -299,22 +351,17 @@ void bind_vector_env(py::module_& m) {
           "removed and sim_time.")
       .def(
           "step",
-          [](env::VectorEnv& v, const py::handle& actions, const py::handle& autoreset_seeds,
+          [](BoundVectorEnv& b, const py::handle& actions, const py::handle& autoreset_seeds,
              const std::string& observation) {
-            if (macro_mode(v)) {
+            check_not_sent(b, "step");
+            if (macro_mode(*b.v)) {
               throw py::value_error("step() takes wheel speeds, in velocity mode; this VectorEnv is in macro mode: "
                                     "use step_macro()");
             }
-            const bool images = image_observations(observation);
-            const std::vector<double> speeds = wheel_actions(actions, v.size());
-            const Seeds seeds = per_env<Seeds>(autoreset_seeds, v.size(), "autoreset_seeds");
-            BatchArrays batch(v, images, false);
-            {
-              py::gil_scoped_release release;
-              v.step(speeds, {seeds.data(), v.size()}, batch.outputs);
-            }
-            return py::make_tuple(batch.observation(), batch.rewards, batch.terminated, batch.truncated,
-                                  batch.info(false));
+            BatchArrays batch(*b.v, image_observations(observation), false);
+            start(*b.v, actions, autoreset_seeds, batch);
+            finish(*b.v);
+            return step_tuple(batch, false);
           },
           "actions"_a, "autoreset_seeds"_a, "observation"_a = "vector",
           "Velocity mode: float actions of shape (N, 2); env i steps, or, where its last step ended the episode, "
@@ -322,28 +369,51 @@ void bind_vector_env(py::module_& m) {
           "Returns (observations, rewards, terminated, truncated, info) as arrays.")
       .def(
           "step_macro",
-          [](env::VectorEnv& v, const py::handle& actions, const py::handle& autoreset_seeds,
+          [](BoundVectorEnv& b, const py::handle& actions, const py::handle& autoreset_seeds,
              const std::string& observation) {
-            if (!macro_mode(v)) {
+            check_not_sent(b, "step_macro");
+            if (!macro_mode(*b.v)) {
               throw py::value_error("step_macro() is for macro mode; this VectorEnv is in velocity mode: use step()");
             }
-            const bool images = image_observations(observation);
-            const Integers indices = macro_actions(actions, v.size(), v.action_count());
-            const Seeds seeds = per_env<Seeds>(autoreset_seeds, v.size(), "autoreset_seeds");
-            BatchArrays batch(v, images, true);
-            {
-              py::gil_scoped_release release;
-              v.step_macro({indices.data(), v.size()}, {seeds.data(), v.size()}, batch.outputs);
-            }
-            return py::make_tuple(batch.observation(), batch.rewards, batch.terminated, batch.truncated,
-                                  batch.info(true));
+            BatchArrays batch(*b.v, image_observations(observation), true);
+            start(*b.v, actions, autoreset_seeds, batch);
+            finish(*b.v);
+            return step_tuple(batch, true);
           },
           "actions"_a, "autoreset_seeds"_a, "observation"_a = "vector",
           "Macro mode: integer actions of shape (N,) in [0, action_count); otherwise as step(), with info also "
           "holding macro_failure (str), planning_seconds and physics_seconds.")
       .def(
+          "send",
+          [](BoundVectorEnv& b, const py::handle& actions, const py::handle& autoreset_seeds,
+             const std::string& observation) {
+            check_not_sent(b, "send");
+            auto batch = std::make_unique<BatchArrays>(*b.v, image_observations(observation), macro_mode(*b.v));
+            start(*b.v, actions, autoreset_seeds, *batch);
+            b.sent = std::move(batch);
+          },
+          "actions"_a, "autoreset_seeds"_a, "observation"_a = "vector",
+          "Starts step() (velocity mode) or step_macro() (macro mode) with these arguments, checked here, and "
+          "returns while the C++ threads step the envs; recv() gives its result.")
+      .def(
+          "recv",
+          [](BoundVectorEnv& b) {
+            if (!b.sent) {
+              throw std::runtime_error("recv() without a step started by send()");
+            }
+            const std::unique_ptr<BatchArrays> batch = std::move(b.sent);
+            finish(*b.v);
+            return step_tuple(*batch, macro_mode(*b.v));
+          },
+          "Waits for the step send() started (this thread helps) and returns what step() or step_macro() would.")
+      .def_property_readonly(
+          "sent", [](const BoundVectorEnv& b) { return static_cast<bool>(b.sent); },
+          "True between send() and recv().")
+      .def(
           "action_masks",
-          [](env::VectorEnv& v) {
+          [](BoundVectorEnv& b) {
+            check_not_sent(b, "action_masks");
+            env::VectorEnv& v = *b.v;
             if (!macro_mode(v)) {
               throw py::value_error("action_masks() needs action_mode='macro'");
             }

@@ -108,6 +108,16 @@ class TerritoryCleaningVectorEnv(gymnasium.vector.VectorEnv):
     episode seeds from its own generator, as TerritoryCleaningEnv does, for
     its first episode and for every autoreset.
 
+    ## Asynchronous steps
+    ``send(actions)`` starts a step and returns at once; ``recv()`` returns
+    its result, the same as ``step(actions)``'s. A policy's forward pass for
+    the next step can run in between, while the C++ threads step the envs
+    (EnvPool's pattern)::
+
+        envs.send(actions)
+        ...                                   # the caller's own work
+        observations, rewards, terminated, truncated, info = envs.recv()
+
     ## Autoreset
     NEXT_STEP (``metadata["autoreset_mode"]``). ``reset(options={"reset_mask":
     mask})`` resets only the envs where the bool array ``mask`` is True.
@@ -166,6 +176,7 @@ class TerritoryCleaningVectorEnv(gymnasium.vector.VectorEnv):
         self._autoreset_envs: list[int] = []  # the envs that the next step resets
         self._everyone = np.ones(self.num_envs, dtype=np.bool_)
         self._observations: np.ndarray | None = None
+        self._sent: list[int] | None = None  # between send() and recv(): the envs that step resets
         self.step_timing: dict[str, np.ndarray] = {}
 
     # -- Gymnasium's VectorEnv API ------------------------------------------------
@@ -177,6 +188,7 @@ class TerritoryCleaningVectorEnv(gymnasium.vector.VectorEnv):
         options: dict[str, Any] | None = None,
     ) -> tuple[np.ndarray, dict[str, Any]]:
         core = self._live_core()
+        self._check_not_sent("reset")
         if seed is None:
             seeds: list[int | None] = [None] * self.num_envs
         elif isinstance(seed, (int, np.integer)) and not isinstance(seed, bool):
@@ -212,15 +224,59 @@ class TerritoryCleaningVectorEnv(gymnasium.vector.VectorEnv):
 
     def step(self, actions) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, dict[str, Any]]:
         core = self._live_core()
-        if self._observations is None:
-            raise gymnasium.error.ResetNeeded("call reset() before step()")
-        resetting = self._autoreset_envs
-        for i in resetting:
-            self._autoreset_seeds[i] = self._generators[i].integers(0, _SEED_BOUND)
+        resetting = self._prepare_step("step")
         if self._macro:
             result = core.step_macro(actions, self._autoreset_seeds, self._observation)
         else:
             result = core.step(actions, self._autoreset_seeds, self._observation)
+        return self._collect(result, resetting)
+
+    def send(self, actions) -> None:
+        """Starts ``step(actions)`` in the C++ threads and returns at once.
+
+        EnvPool's asynchronous pair: the caller is free while the envs step
+        (for the policy's next forward pass, or its learning), and ``recv()``
+        returns what ``step(actions)`` would have, bit for bit. The actions
+        are checked and copied here, so the caller may reuse its array.
+        Between ``send`` and ``recv`` no other call is allowed (Gymnasium's
+        ``AlreadyPendingCallError``). With ``num_threads=1`` the envs step
+        in ``recv()``.
+        """
+        core = self._live_core()
+        resetting = self._prepare_step("send")
+        core.send(actions, self._autoreset_seeds, self._observation)
+        self._sent = resetting
+
+    def recv(self) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, dict[str, Any]]:
+        """The result of the step ``send()`` started, as ``step()`` returns it.
+
+        The calling thread steps the envs that no worker has started yet,
+        then waits for the others (with the GIL released).
+        """
+        core = self._live_core()
+        if self._sent is None:
+            raise gymnasium.error.NoAsyncCallError("recv() needs a step started by send()", "send")
+        resetting, self._sent = self._sent, None
+        return self._collect(core.recv(), resetting)
+
+    def _prepare_step(self, caller: str) -> list[int]:
+        """Checks that a step may start now and draws the autoreset seeds; returns the envs it resets."""
+        self._check_not_sent(caller)
+        if self._observations is None:
+            raise gymnasium.error.ResetNeeded(f"call reset() before {caller}()")
+        resetting = self._autoreset_envs
+        for i in resetting:
+            self._autoreset_seeds[i] = self._generators[i].integers(0, _SEED_BOUND)
+        return resetting
+
+    def _check_not_sent(self, caller: str) -> None:
+        if self._sent is not None:
+            raise gymnasium.error.AlreadyPendingCallError(
+                f"{caller}() while a step started by send() runs: call recv() first", "send"
+            )
+
+    def _collect(self, result: tuple, resetting: list[int]):
+        """Gymnasium's step tuple from the core's, for a step that reset the envs `resetting`."""
         observations, rewards, terminated, truncated, info = result
         if self._macro:
             self.step_timing = {key: info.pop(key) for key in _TIMING}
@@ -230,7 +286,7 @@ class TerritoryCleaningVectorEnv(gymnasium.vector.VectorEnv):
             info = self._vector_info(info, self._everyone, stepped)
         else:  # the common case, made fast: every env has every key
             info = {k: v for key, values in info.items() for k, v in ((key, values), (f"_{key}", self._everyone.copy()))}
-        self._autoreset_envs = core.autoreset_envs
+        self._autoreset_envs = self._core.autoreset_envs
         self._observations = observations
         return observations, rewards, terminated, truncated, info
 
@@ -239,6 +295,7 @@ class TerritoryCleaningVectorEnv(gymnasium.vector.VectorEnv):
             gymnasium.logger.warn("render() needs a render_mode: make the env with render_mode='rgb_array'")
             return None
         core = self._live_core()
+        self._check_not_sent("render")
         return tuple(core.env(i).render(480) for i in range(self.num_envs))
 
     def close_extras(self, **kwargs: Any) -> None:
@@ -250,6 +307,7 @@ class TerritoryCleaningVectorEnv(gymnasium.vector.VectorEnv):
         """Macro mode: bool (num_envs, K D), True where the action pushes (for MaskablePPO)."""
         if not self._macro:
             raise ValueError("action_masks() needs action_mode='macro'")
+        self._check_not_sent("action_masks")
         return self._live_core().action_masks()
 
     @property

@@ -43,8 +43,20 @@ def assert_same_info(ours: dict, reference: dict) -> None:
         assert np.array_equal(ours[key], value), key
 
 
-def run_both(num_envs: int, steps: int, seed: int, num_threads: int = 2, **kwargs):
-    """Steps our vector env and the reference with the same actions; returns our observations."""
+def send_and_recv(envs: TerritoryCleaningVectorEnv, actions):
+    """One step in two halves, with the caller's array overwritten in between (send copies it)."""
+    envs.send(actions)
+    assert envs._core.sent
+    if isinstance(actions, np.ndarray):
+        actions[...] = 0
+    return envs.recv()
+
+
+def run_both(num_envs: int, steps: int, seed: int, num_threads: int = 2, asynchronous: bool = False, **kwargs):
+    """Steps our vector env and the reference with the same actions; returns our observations.
+
+    With `asynchronous`, our env steps with send() and recv() instead of step().
+    """
     ours = TerritoryCleaningVectorEnv(num_envs, num_threads=num_threads, **kwargs)
     reference = sync_reference(num_envs, **kwargs)
     observation, info = ours.reset(seed=seed)
@@ -61,8 +73,8 @@ def run_both(num_envs: int, steps: int, seed: int, num_threads: int = 2, **kwarg
         else:
             actions = ours.action_space.sample()
         pending = ours.autoreset_pending
-        result = ours.step(actions)
         expected = reference.step(actions)
+        result = send_and_recv(ours, actions.copy()) if asynchronous else ours.step(actions)
         for name, a, b in zip(("observation", "reward", "terminated", "truncated"), result[:4], expected[:4]):
             assert a.dtype == b.dtype, (step, name)
             assert np.array_equal(a, b), (step, name)
@@ -131,6 +143,40 @@ def test_results_do_not_depend_on_the_thread_count():
     one, _ = run_both(4, 120, seed=5, num_threads=1, scenario=SHORT_RINGS)
     two, _ = run_both(4, 120, seed=5, num_threads=2, scenario=SHORT_RINGS)
     assert np.array_equal(one, two)
+
+
+def test_send_and_recv_match_step_whatever_the_thread_count():
+    one, autoresets = run_both(4, 150, seed=8, num_threads=1, asynchronous=True, scenario=SHORT_RINGS)
+    two, _ = run_both(4, 150, seed=8, num_threads=2, asynchronous=True, scenario=SHORT_RINGS)
+    stepped, _ = run_both(4, 150, seed=8, num_threads=2, scenario=SHORT_RINGS)
+    assert autoresets >= 4 * 4
+    assert np.array_equal(one, two) and np.array_equal(one, stepped)
+
+
+def test_send_and_recv_in_macro_mode_match_gymnasiums_sync_vector_env():
+    run_both(2, 6, seed=4, asynchronous=True, scenario=SHORT_RINGS, action_mode="macro")
+
+
+def test_send_and_recv_refuse_calls_out_of_order():
+    envs = TerritoryCleaningVectorEnv(2, scenario=SHORT_RINGS, num_threads=2)
+    actions = np.full((2, 2), 0.3, dtype=np.float32)
+    with pytest.raises(gymnasium.error.ResetNeeded):
+        envs.send(actions)
+    envs.reset(seed=1)
+    with pytest.raises(gymnasium.error.NoAsyncCallError):
+        envs.recv()
+    with pytest.raises(ValueError, match="shape"):
+        envs.send(np.zeros((3, 2), dtype=np.float32))  # checked before anything starts
+    envs.send(actions)
+    for call in (lambda: envs.send(actions), lambda: envs.step(actions), lambda: envs.reset(seed=1)):
+        with pytest.raises(gymnasium.error.AlreadyPendingCallError, match="recv"):
+            call()
+    with pytest.raises(RuntimeError, match="recv"):
+        envs._core.step(actions, np.zeros(2, dtype=np.uint64))  # the core refuses too
+    observations, rewards, terminated, truncated, info = envs.recv()
+    assert observations.shape == (2, 90) and info["sim_time"].tolist() == pytest.approx([0.1, 0.1], abs=1e-5)  # six float steps of 1/60 s
+    envs.send(actions)
+    envs.close()  # finishes the started step before the threads go
 
 
 def test_next_step_autoreset_returns_the_reset_observation():
