@@ -38,13 +38,12 @@ cv::Mat render_bgr(const env::Env& e, render::TopDownOptions options) {
 }
 
 py::array_t<std::uint8_t> image_array(env::Env& e) {
-  std::vector<std::uint8_t> pixels;
+  py::array_t<std::uint8_t> image({e.config().image_height, e.config().image_width, 3});
+  const std::span<std::uint8_t> pixels(image.mutable_data(), static_cast<std::size_t>(image.size()));
   {
     py::gil_scoped_release release;
-    pixels = e.image();
+    e.draw_image(pixels);
   }
-  py::array_t<std::uint8_t> image({e.config().image_height, e.config().image_width, 3});
-  std::copy(pixels.begin(), pixels.end(), image.mutable_data());
   return image;
 }
 
@@ -163,16 +162,22 @@ void bind_env(py::module_& m) {
           "seed"_a)
       .def(
           "step",
-          [](env::Env& e, const py::handle& action) {
+          [](env::Env& e, const py::handle& action, bool image) -> py::tuple {
             const auto [left, right] = wheel_speeds(action);
             env::StepResult result;
             {
               py::gil_scoped_release release;
               result = e.step(left, right);
             }
+            if (image) {
+              return py::make_tuple(image_array(e), result.reward, result.terminated, result.truncated,
+                                    step_info(result));
+            }
             return step_tuple(result, step_info(result));
           },
-          "action"_a, "Velocity mode: (observation, reward, terminated, truncated, info).")
+          "action"_a, "image"_a = false,
+          "Velocity mode: (observation, reward, terminated, truncated, info); the observation is image() with "
+          "image=True.")
       .def(
           "step_macro",
           [](env::Env& e, const py::handle& action) {

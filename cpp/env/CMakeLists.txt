@@ -1,5 +1,6 @@
 add_library(terraclean_env
   src/env.cpp
+  src/env_image.cpp
   src/macro.cpp
   src/primitive_controller.cpp
   src/task_pool.cpp

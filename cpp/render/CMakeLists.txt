@@ -1,6 +1,7 @@
 add_library(terraclean_render
   src/canvas.cpp
   src/top_down.cpp
+  src/observation_image.cpp
   src/plan_overlay.cpp
   src/run_picture.cpp)
 add_library(terraclean::render ALIAS terraclean_render)

@@ -225,10 +225,11 @@ class TerritoryCleaningEnv(gymnasium.Env):
         self._figure = None
         self.episodes = 0  # resets so far: lets policies notice a new episode
         self.step_timing: dict[str, float] = {}
-        # The common case, a velocity step with a vector observation and no
-        # window, returns the C++ step's tuple as it comes: a new float32
-        # observation, a Python float, two bools and a new info dict.
-        self._core_step_as_is = action_mode == "velocity" and observation == "vector" and render_mode != "human"
+        # The common case, a velocity step with no window, returns the C++
+        # step's tuple as it comes: a new float32 observation (or uint8
+        # image), a Python float, two bools and a new info dict.
+        self._core_step_as_is = action_mode == "velocity" and render_mode != "human"
+        self._image_observation = observation == "image"
 
     @property
     def scenario(self) -> _core.Scenario:
@@ -247,7 +248,7 @@ class TerritoryCleaningEnv(gymnasium.Env):
     def step(self, action):
         # The C++ side checks the shape, dtype and range.
         if self._core_step_as_is:
-            return self._core.step(action)
+            return self._core.step(action, self._image_observation)
         if self.action_mode == "macro":
             vector, reward, terminated, truncated, info = self._core.step_macro(action)
             # Wall-clock times vary from run to run, so they stay out of info.

@@ -7,6 +7,7 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "terraclean/render/observation_image.hpp"
 #include "terraclean/scenario/rng.hpp"
 
 namespace terraclean::env {
@@ -123,6 +124,7 @@ std::vector<float> Env::reset(std::uint64_t seed) {
     macro_->begin_episode();
   }
   ++version_;
+  image_.reset();  // the next image() draws this episode's territory
   outside_.assign(scenario_->objects.size(), false);
   for (std::size_t i = 0; i < outside_.size(); ++i) {
     outside_[i] = scenario_->territory.disc_outside(scenario_->objects[i].disc());

@@ -364,32 +364,4 @@ std::optional<std::size_t> Env::primitive_action(const planning::PlannerConfig& 
   return macro_->action(decision.object_index, kind, macro_->bin(decision.push->rotation));
 }
 
-std::vector<std::uint8_t> Env::image() const {
-  render::TopDownOptions options;
-  options.width_px = config_.image_width;
-  options.labels = false;
-  options.scale_bar = false;
-  options.title = false;
-  options.caption = false;
-  cv::Mat bgr = render::render_simulator(simulator(), {}, options);
-  // Fit the picture into the image, keeping its aspect, on the picture's
-  // own margin colour.
-  const double scale = std::min(static_cast<double>(config_.image_width) / bgr.cols,
-                                static_cast<double>(config_.image_height) / bgr.rows);
-  if (scale < 1.0) {
-    cv::Mat smaller;
-    cv::resize(bgr, smaller, cv::Size(), scale, scale, cv::INTER_AREA);
-    bgr = smaller;
-  }
-  const cv::Vec3b margin = bgr.at<cv::Vec3b>(0, 0);
-  std::vector<std::uint8_t> rgb(static_cast<std::size_t>(config_.image_width) * config_.image_height * 3);
-  cv::Mat out(config_.image_height, config_.image_width, CV_8UC3, rgb.data());
-  out.setTo(cv::Scalar(margin[0], margin[1], margin[2]));
-  const int x = (config_.image_width - bgr.cols) / 2;
-  const int y = (config_.image_height - bgr.rows) / 2;
-  bgr.copyTo(out(cv::Rect(x, y, bgr.cols, bgr.rows)));
-  cv::cvtColor(out, out, cv::COLOR_BGR2RGB);
-  return rgb;
-}
-
 }  // namespace terraclean::env

@@ -162,12 +162,7 @@ void VectorEnv::check_started(const char* what) const {
 }
 
 void VectorEnv::copy_image(std::size_t i, const VectorOutputs& out) const {
-  const std::vector<std::uint8_t> image = envs_[i].image();
-  if (image.size() != image_size()) {
-    throw std::logic_error("VectorEnv: env " + std::to_string(i) + " drew " + std::to_string(image.size()) +
-                           " image bytes, not " + std::to_string(image_size()));
-  }
-  std::copy(image.begin(), image.end(), out.images.begin() + i * image_size());
+  envs_[i].draw_image(out.images.subspan(i * image_size(), image_size()));
 }
 
 void VectorEnv::reset_one(std::size_t i, std::uint64_t seed, const VectorOutputs& out) {

@@ -20,6 +20,8 @@
 #include <string>
 #include <vector>
 
+#include "palette.hpp"
+
 namespace terraclean::render {
 namespace {
 
@@ -336,8 +338,7 @@ void Canvas::stroke_disc(const geometry::Disc& disc, const cv::Scalar& colour, i
   const int thickness = thickness_at_least_one(thickness_px);
   const cv::Point2d c = to_pixel(disc.center);
   const double full = 2.0 * std::numbers::pi;
-  const double dash_px = std::max(4.0, 3.0 * thickness + 2.0);
-  const int dashes = static_cast<int>(std::min(720.0, std::floor(full * radius_px / (2.0 * dash_px))));
+  const int dashes = palette::dash_count(radius_px, thickness);
   if (!dashed || dashes < 3) {
     cv::circle(image_, to_fixed(c), static_cast<int>(std::lround(std::min(radius_px, kFarPx) * kOne)), colour,
                thickness, cv::LINE_AA, kShift);
@@ -396,7 +397,7 @@ void Canvas::arrow(const Vec2& from, const Vec2& to, const cv::Scalar& colour, i
   if (!(length > 0.0) || !std::isfinite(length)) return;
   const cv::Point2d u = d / length;
   const cv::Point2d n(-u.y, u.x);
-  const double head = std::min(std::max(5.0, 3.0 * thickness + 4.0), 0.5 * length);
+  const double head = palette::arrow_head_px(thickness, length);
   const cv::Point2d base = b - head * u;
   cv::line(image_, to_fixed(a), to_fixed(b - 0.5 * head * u), colour, thickness, cv::LINE_AA, kShift);
   const double half_width = 0.6 * head;

@@ -14,29 +14,13 @@
 #include <string_view>
 #include <vector>
 
+#include "palette.hpp"
 #include "terraclean/scenario/file_io.hpp"
 
 namespace terraclean::render {
 namespace {
 
-// Colours, BGR.
-const cv::Scalar kBackground(128, 128, 128);  // beyond the line: neutral mid grey
-const cv::Scalar kFloor(235, 238, 240);       // the territory
-const cv::Scalar kLine(20, 20, 20);           // the boundary line
-const cv::Scalar kCan(40, 60, 215);           // circle-shaped objects: red
-const cv::Scalar kCanEdge(20, 30, 130);
-const cv::Scalar kBox(110, 160, 40);          // box-shaped objects: teal green
-const cv::Scalar kBoxEdge(60, 95, 20);
-const cv::Scalar kRobot(100, 78, 58);         // robot body: dark blue-grey
-const cv::Scalar kRobotEdge(55, 40, 30);
-const cv::Scalar kHeading(0, 190, 255);       // heading arrow: amber
-const cv::Scalar kManeuver(170, 110, 60);     // manoeuvre disc: blue
-const cv::Scalar kText(35, 35, 35);
-
-/// Fraction of the territory extent added as margin around it, beyond the line.
-constexpr double kMarginFraction = 0.08;
-/// A box's circumscribed circle is drawn only from this radius [px] up.
-constexpr double kMinDashedRadiusPx = 8.0;
+using namespace palette;
 
 /// Lower-left corner [m] of an object's id label: just off the object's
 /// upper-right side, or off another diagonal side when that keeps the label
@@ -81,7 +65,7 @@ Canvas draw_scenario(const scenario::Scenario& scenario, const TopDownOptions& o
   // Sizes follow the picture, so that a 96 px observation and an 800 px
   // figure look alike: thin lines are 2 px at 800 px and never under 1 px.
   const double unit = std::sqrt(static_cast<double>(canvas.image().cols) * canvas.image().rows);
-  const int thin = std::max(1, static_cast<int>(std::lround(unit / 400.0)));
+  const int thin = thin_px(canvas.image().cols, canvas.image().rows);
   const double label_px = 0.018 * unit;
   const double metre_px = canvas.scale();
 

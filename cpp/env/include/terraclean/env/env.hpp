@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -17,6 +18,10 @@
 #include "terraclean/scenario/rng.hpp"
 #include "terraclean/scenario/scenario.hpp"
 #include "terraclean/sim/simulator.hpp"
+
+namespace terraclean::render {
+class ObservationImage;
+}  // namespace terraclean::render
 
 namespace terraclean::env {
 
@@ -197,9 +202,13 @@ class Env {
   std::vector<std::uint8_t> present() const;
 
   /// The current state as an image_height x image_width RGB image (3 bytes
-  /// per pixel, rows top to bottom), drawn by the same renderer as the
-  /// pictures and letterboxed to the size.
+  /// per pixel, rows top to bottom): render::ObservationImage, the look of
+  /// the pictures fitted into the size. Its territory is drawn on the first
+  /// image of an episode.
   std::vector<std::uint8_t> image() const;
+  /// image() into `rgb`, which must hold image_height x image_width x 3
+  /// bytes (throws std::invalid_argument otherwise).
+  void draw_image(std::span<std::uint8_t> rgb) const;
 
   /// The current scenario and simulator (after reset).
   const scenario::Scenario& scenario() const;
@@ -250,6 +259,9 @@ class Env {
   std::size_t contacts_ = 0;   // macro mode: contact pushes this episode
   std::uint64_t version_ = 0;  // changes with every reset and physics step
   std::unique_ptr<Macro> macro_;
+  /// This episode's image drawer, made by the first image(); an Env is
+  /// used by one thread at a time, so image() may fill it in.
+  mutable std::unique_ptr<render::ObservationImage> image_;
 };
 
 }  // namespace terraclean::env

@@ -172,7 +172,7 @@ class VectorEnv {
   void check_not_started(const char* what) const;
   /// Resets env i with `seed` and writes its row.
   void reset_one(std::size_t i, std::uint64_t seed, const VectorOutputs& out);
-  /// Copies env i's Env::image() into its row of out.images.
+  /// Draws env i's Env::image() into its row of out.images.
   void copy_image(std::size_t i, const VectorOutputs& out) const;
   /// Writes env i's row after a step.
   void write_row(std::size_t i, const StepResult& result, const VectorOutputs& out);
