@@ -33,7 +33,7 @@ import gymnasium
 import numpy as np
 
 import terraclean  # noqa: F401  (registers the envs)
-from terraclean.commands.train import HELD_OUT_FIRST_SEED, MANEUVER_RADIUS, gap_mix_draws
+from terraclean.distributions import HELD_OUT_FIRST_SEED, MANEUVER_RADIUS, gap_mix_draws
 from terraclean.policies import PrimitivePolicy, RandomMacro
 from terraclean.policies.learned import load, shipped_model_path
 

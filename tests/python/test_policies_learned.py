@@ -12,6 +12,7 @@ import numpy as np
 import pytest
 
 import terraclean
+from terraclean import distributions
 
 pytest.importorskip("sb3_contrib")
 torch = pytest.importorskip("torch")
@@ -137,7 +138,7 @@ def test_shipped_model_takes_only_unmasked_actions():
     path = learned.shipped_model_path()
     assert path.is_file() and path.stat().st_size < 2 * 1024 * 1024
     env = gymnasium.make(MACRO, **learned.load(path).env_kwargs,
-                         scenario=train.gap_mix_scenarios(3, first_seed=train.HELD_OUT_FIRST_SEED))
+                         scenario=distributions.gap_mix_scenarios(3, first_seed=distributions.HELD_OUT_FIRST_SEED))
     policy = terraclean.policies.make("ppo", env)
     assert isinstance(policy, learned.LearnedPolicy) and policy.masked
     for seed in range(3):

@@ -40,6 +40,7 @@ from typing import Any
 import gymnasium
 import numpy as np
 
+from terraclean.distributions import distribution_kwargs
 from terraclean.policies.registry import register
 
 __all__ = ["LearnedPolicy", "load", "read_metadata", "shipped_model_path"]
@@ -172,8 +173,6 @@ class LearnedPolicy:
         ``held_out=True`` gives, for the default gap-mix distribution, scenarios
         of the same distribution that were not in the training pool.
         """
-        from terraclean.commands.train import distribution_kwargs
-
         distribution = self.metadata["training"]["distribution"]
         return {**self.env_kwargs, **distribution_kwargs(distribution, held_out=held_out, count=count)}
 
