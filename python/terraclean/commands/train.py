@@ -33,31 +33,23 @@ from __future__ import annotations
 
 import argparse
 import importlib.util
-import io
 import json
 import os
-import secrets
 import sys
 import time
-import zipfile
 from pathlib import Path
 from typing import Any, Sequence
 
 from terraclean.distributions import DEFAULT_DISTRIBUTION, MIXTURE_DISTRIBUTION, distribution_kwargs
+from terraclean.policies import model_file
 
-__all__ = [
-    "METADATA_ENTRY",
-    "main",
-]
+__all__ = ["main"]
 
 PROG = "python -m terraclean train"
 ALGOS = ("maskable-ppo", "ppo")
 ENVS = ("macro", "macro-v1", "velocity")
 DISTRIBUTIONS = ("gap-mix", "mixture")
 POLICIES = ("slots", "relations", "mlp")
-# The entry of the model .zip that holds terraclean's record of the model.
-METADATA_ENTRY = "terraclean.json"
-METADATA_FORMAT = "terraclean-learned-policy"
 
 # Hyperparameters (SB3's PPO defaults but for these; the rollout is n_steps per env).
 HYPERPARAMETERS = {
@@ -306,23 +298,6 @@ def _vec_normalize_record(vec_normalize) -> dict[str, Any]:
     }
 
 
-def _write_atomically(out: Path, payload: bytes) -> None:
-    """Writes ``payload`` to ``out`` by a temporary file in its directory and a rename."""
-    temporary = out.resolve().parent / f".{out.name}.{os.getpid()}.{secrets.token_hex(4)}.tmp"
-    try:
-        with open(temporary, "xb") as file:  # the usual permissions (umask), unlike mkstemp's 0600
-            file.write(payload)
-            file.flush()
-            os.fsync(file.fileno())
-        os.replace(temporary, out)
-    except BaseException:
-        try:
-            os.unlink(temporary)
-        except FileNotFoundError:
-            pass
-        raise
-
-
 def train(args: argparse.Namespace) -> dict[str, Any]:
     """Trains as ``args`` say and writes the model; returns its terraclean.json record."""
     import torch
@@ -415,8 +390,8 @@ def train(args: argparse.Namespace) -> dict[str, Any]:
                         tb_log_name=f"{args.algo}-{args.env}", progress_bar=False)
         wall_seconds = time.perf_counter() - began
         record = {
-            "format": METADATA_FORMAT,
-            "version": 1,
+            "format": model_file.METADATA_FORMAT,
+            "version": model_file.METADATA_VERSION,
             "algo": args.algo,
             "action_mode": env_kwargs["action_mode"],
             "env_kwargs": env_kwargs,
@@ -438,11 +413,7 @@ def train(args: argparse.Namespace) -> dict[str, Any]:
                 "terraclean_version": terraclean.__version__,
             },
         }
-        buffer = io.BytesIO()
-        model.save(buffer)
-        with zipfile.ZipFile(buffer, "a", compression=zipfile.ZIP_DEFLATED) as archive:
-            archive.writestr(METADATA_ENTRY, json.dumps(record, indent=2, sort_keys=True) + "\n")
-        _write_atomically(Path(args.out), buffer.getvalue())
+        model_file.save(model, record, args.out)
         return record
     finally:
         if venv is not None:

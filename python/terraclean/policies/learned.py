@@ -13,13 +13,12 @@ model; ``"ppo:model.zip"`` (macro) and ``"ppo-velocity:model.zip"`` load
 saved ones.
 
 ## The model file
-The algorithm's own .zip (SB3's ``model.save``) with one more entry,
-``terraclean.json``: the algorithm (``maskable-ppo`` or ``ppo``), the
-action mode, the env settings (``env_kwargs``), the observation and action
-spaces, the training distribution and settings, and, for PPO on the velocity
-env, the VecNormalize statistics (observation mean and variance, clip,
-epsilon), so that one file is the whole policy. SB3 ignores the extra entry:
-``MaskablePPO.load("model.zip")`` still works.
+The algorithm's own .zip with terraclean's record of the policy in it
+(``terraclean.policies.model_file``): the algorithm (``maskable-ppo`` or
+``ppo``), the action mode, the env settings (``env_kwargs``), the
+observation and action spaces, the training distribution and settings, and,
+for PPO on the velocity env, the VecNormalize statistics (observation mean
+and variance, clip, epsilon), so that one file is the whole policy.
 
 ## The slot network
 ``SlotPolicy`` / ``MaskableSlotPolicy`` (below): the macro policies' network,
@@ -32,8 +31,6 @@ loaded, not when terraclean is.
 
 from __future__ import annotations
 
-import json
-import zipfile
 from pathlib import Path
 from typing import Any
 
@@ -41,12 +38,11 @@ import gymnasium
 import numpy as np
 
 from terraclean.distributions import distribution_kwargs
+from terraclean.policies.model_file import METADATA_ENTRY, read_metadata
 from terraclean.policies.registry import register
 
 __all__ = ["LearnedPolicy", "load", "read_metadata", "shipped_model_path"]
 
-_METADATA_ENTRY = "terraclean.json"  # as terraclean.commands.train writes it
-_METADATA_FORMAT = "terraclean-learned-policy"
 _SHIPPED = "macro_v1_maskable_ppo.zip"
 
 
@@ -54,25 +50,6 @@ def shipped_model_path() -> Path:
     """The MaskablePPO policy for TerritoryCleaningMacro-v1 installed with the package (docs/learning.md;
     the earlier v0 model, macro_maskable_ppo.zip beside it, still loads by path)."""
     return Path(__file__).resolve().parent.parent / "models" / _SHIPPED
-
-
-def read_metadata(path: str | Path) -> dict[str, Any]:
-    """The ``terraclean.json`` record of a model file, without loading the model."""
-    path = Path(path)
-    if not path.is_file():
-        raise FileNotFoundError(f"no model file {str(path)!r}")
-    try:
-        with zipfile.ZipFile(path) as archive:
-            record = json.loads(archive.read(_METADATA_ENTRY))
-    except zipfile.BadZipFile:
-        raise ValueError(f"{str(path)!r} is not a model .zip") from None
-    except KeyError:
-        raise ValueError(
-            f"{str(path)!r} has no {_METADATA_ENTRY}: it was not saved by `python -m terraclean train`"
-        ) from None
-    if record.get("format") != _METADATA_FORMAT:
-        raise ValueError(f"{str(path)!r}: {_METADATA_ENTRY} is not a {_METADATA_FORMAT} record")
-    return record
 
 
 class LearnedPolicy:
@@ -189,7 +166,7 @@ def load(path: str | Path, env: gymnasium.Env | None = None) -> LearnedPolicy:
     elif algo == "ppo":
         from stable_baselines3 import PPO as Algorithm
     else:
-        raise ValueError(f"{str(path)!r}: unknown algorithm {algo!r} in {_METADATA_ENTRY}")
+        raise ValueError(f"{str(path)!r}: unknown algorithm {algo!r} in {METADATA_ENTRY}")
     model = Algorithm.load(str(path), device="cpu")
     return LearnedPolicy(model, metadata, env)
 
