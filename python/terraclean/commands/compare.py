@@ -22,6 +22,8 @@ import sys
 import time
 from pathlib import Path
 
+from terraclean._atomic_write import atomic_write
+
 __all__ = ["main", "parser"]
 
 _TABLE_SUFFIXES = (".parquet", ".csv")
@@ -84,17 +86,12 @@ def _check_output(path: str, option: str, suffixes: tuple[str, ...]) -> str | No
 
 
 def _write_table(table, path: str) -> None:
-    """Writes the table to ``path`` whole or not at all (temp file + os.replace)."""
-    target = Path(path)
-    temporary = target.with_name(f".{target.name}.{os.getpid()}.tmp")
-    try:
-        if target.suffix.lower() == ".csv":
+    """Writes the table to ``path`` whole or not at all (``atomic_write``)."""
+    with atomic_write(path) as temporary:
+        if Path(path).suffix.lower() == ".csv":
             table.to_csv(temporary, index=False)
         else:
             table.to_parquet(temporary, index=False)
-        os.replace(temporary, target)
-    finally:
-        temporary.unlink(missing_ok=True)
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -10,6 +10,8 @@ from typing import Iterable
 import numpy as np
 import pandas as pd
 
+from terraclean._atomic_write import atomic_write
+
 __all__ = ["wilson_interval", "x_axis", "summary", "summary_by", "paired_episodes", "paired_times", "format_summary", "plot",
            "SUMMARY_COLUMNS"]
 
@@ -163,13 +165,8 @@ def plot(table: pd.DataFrame, path: str | os.PathLike, title: str | None = None)
             success_axes.set_title(f"sweep {name}", loc="left")
     episodes = table.groupby(["policy", "scenario"]).size()
     figure.suptitle(title or f"{len(table)} episodes, {int(episodes.median())} per policy and scenario")
-    target = Path(path)
-    temporary = target.with_name(f".{target.name}.{os.getpid()}.tmp")
-    try:
-        figure.savefig(temporary, format=target.suffix.lstrip(".").lower() or "png", dpi=120)
-        os.replace(temporary, target)
-    finally:
-        temporary.unlink(missing_ok=True)
+    with atomic_write(path) as temporary:
+        figure.savefig(temporary, format=Path(path).suffix.lstrip(".").lower() or "png", dpi=120)
 
 
 def _plot_row(table: pd.DataFrame, success_axes, time_axes) -> None:

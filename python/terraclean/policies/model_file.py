@@ -14,11 +14,11 @@ from __future__ import annotations
 
 import io
 import json
-import os
-import secrets
 import zipfile
 from pathlib import Path
 from typing import Any
+
+from terraclean._atomic_write import atomic_write
 
 __all__ = ["METADATA_ENTRY", "METADATA_FORMAT", "METADATA_VERSION", "read_metadata", "save"]
 
@@ -57,21 +57,5 @@ def save(model: Any, record: dict[str, Any], path: str | Path) -> None:
     model.save(buffer)
     with zipfile.ZipFile(buffer, "a", compression=zipfile.ZIP_DEFLATED) as archive:
         archive.writestr(METADATA_ENTRY, json.dumps(record, indent=2, sort_keys=True) + "\n")
-    _write_atomically(Path(path), buffer.getvalue())
-
-
-def _write_atomically(out: Path, payload: bytes) -> None:
-    """Writes ``payload`` to ``out`` by a temporary file in its directory and a rename."""
-    temporary = out.resolve().parent / f".{out.name}.{os.getpid()}.{secrets.token_hex(4)}.tmp"
-    try:
-        with open(temporary, "xb") as file:  # the usual permissions (umask), unlike mkstemp's 0600
-            file.write(payload)
-            file.flush()
-            os.fsync(file.fileno())
-        os.replace(temporary, out)
-    except BaseException:
-        try:
-            os.unlink(temporary)
-        except FileNotFoundError:
-            pass
-        raise
+    with atomic_write(path) as temporary:
+        temporary.write_bytes(buffer.getvalue())
