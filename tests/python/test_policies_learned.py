@@ -231,3 +231,44 @@ def test_failed_write_leaves_the_old_file(tmp_path, monkeypatch):
         train.main([*TINY, "--out", str(out), "--scenario", "kegelring"])
     assert out.read_bytes() == b"old"
     assert [p.name for p in tmp_path.iterdir()] == ["m.zip"]
+
+
+def test_train_from_python_gives_the_commands_model(macro_models, tmp_path):
+    out = tmp_path / "library.zip"
+    record = train.train(train.TrainConfig(timesteps=32, out=out, seed=3, num_envs=2, n_steps=16, progress=False))
+    assert record == learned.read_metadata(out)
+    assert _same(_weights(out), _weights(macro_models["a"]))  # the same as `--seed 3` on the command line
+    from_command = learned.read_metadata(macro_models["a"])
+    for made in (record, from_command):
+        del made["training"]["wall_seconds"]
+    assert record == from_command
+
+
+def test_the_commands_defaults_are_the_configs():
+    parser = train.build_parser()
+    parsed = train._config(parser, parser.parse_args(["--timesteps", "5", "--out", "m.zip"]))
+    assert parsed == train.TrainConfig(timesteps=5, out="m.zip").resolved()
+    assert (parsed.algo, parsed.policy, parsed.net_arch, parsed.progress) == ("maskable-ppo", "slots", (64, 64), True)
+    velocity = train.TrainConfig(timesteps=5, out="m.zip", env="velocity").resolved()
+    assert (velocity.algo, velocity.policy) == ("ppo", "mlp")
+
+
+@pytest.mark.parametrize(
+    ("settings", "message"),
+    [
+        ({"timesteps": -1}, "--timesteps must be a whole number >= 0"),
+        ({"timesteps": 0}, "0 only with --clone"),
+        ({"num_envs": 0}, "--num-envs must be a whole number >= 1"),
+        ({"seed": 2**32}, r"--seed must be in \[0, 2\*\*32\)"),
+        ({"env": "wheels"}, "--env must be one of macro, macro-v1, velocity"),
+        ({"net_arch": []}, "layer sizes"),
+        ({"scenario": "kegelring", "distribution": "mixture"}, "--distribution and --scenario exclude each other"),
+        ({"algo": "maskable-ppo", "env": "velocity"}, "needs --env macro"),
+        ({"generator": {"seed": 1}}, "--generator"),
+    ],
+)
+def test_train_refuses_a_bad_config_before_writing(settings, message, tmp_path):
+    config = train.TrainConfig(**{"timesteps": 10, "out": tmp_path / "m.zip", **settings})
+    with pytest.raises(ValueError, match=message):
+        train.train(config)
+    assert list(tmp_path.iterdir()) == []

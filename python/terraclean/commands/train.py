@@ -2,6 +2,11 @@
 
     python -m terraclean train --algo maskable-ppo --env macro --timesteps 450000 --out model.zip
 
+or from Python, with the same options as a ``TrainConfig``:
+
+    from terraclean.commands.train import TrainConfig, train
+    record = train(TrainConfig(timesteps=450000, out="model.zip"))
+
 ``--algo maskable-ppo`` (sb3-contrib's MaskablePPO, macro env only: it takes
 ``action_masks()``) or ``ppo`` (SB3's PPO, either env). The envs are
 terraclean's native vector env (``TerritoryCleaningVectorEnv.to_sb3()``),
@@ -22,9 +27,9 @@ policy also acts on the env's own observations, with nothing to keep in step.
 The output is the algorithm's own .zip (``model.save``) with a
 ``terraclean.json`` entry added: the algorithm, the env settings, the
 training distribution and settings, and the VecNormalize statistics where
-used; ``terraclean.policies.load`` reads it back. The file is written to a
-temporary file in the same directory and renamed, so an interrupted run
-never leaves a half-written model. The same arguments (and seed) give the
+used (``terraclean.policies.model_file``); ``terraclean.policies.load``
+reads it back. The file is written whole or not at all, so an interrupted
+run never leaves a half-written model. The same arguments (and seed) give the
 same weights, bit for bit: one torch thread, deterministic algorithms, and
 the env's own seeding.
 """
@@ -32,6 +37,7 @@ the env's own seeding.
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import importlib.util
 import json
 import os
@@ -43,13 +49,14 @@ from typing import Any, Sequence
 from terraclean.distributions import DEFAULT_DISTRIBUTION, MIXTURE_DISTRIBUTION, distribution_kwargs
 from terraclean.policies import model_file
 
-__all__ = ["main"]
+__all__ = ["TrainConfig", "main", "train"]
 
 PROG = "python -m terraclean train"
 ALGOS = ("maskable-ppo", "ppo")
 ENVS = ("macro", "macro-v1", "velocity")
 DISTRIBUTIONS = ("gap-mix", "mixture")
 POLICIES = ("slots", "relations", "mlp")
+TEACHERS = ("ordered", "extended")
 
 # Hyperparameters (SB3's PPO defaults but for these; the rollout is n_steps per env).
 HYPERPARAMETERS = {
@@ -64,170 +71,179 @@ CLONED_HYPERPARAMETERS = {"learning_rate": 1e-4, "ent_coef": 0.0, "clip_range": 
 CLONE_SEED_OFFSET = 10_000_000
 
 
-# -- the command ------------------------------------------------------------------
+@dataclasses.dataclass(frozen=True)
+class TrainConfig:
+    """What ``train`` trains and where it saves it: the options of ``python -m terraclean train``,
+    by the same names (``--num-envs`` is ``num_envs``), with the same defaults.
+
+    Attributes:
+        timesteps: env steps of reinforcement learning, rounded up to whole
+            rollouts (``n_steps * num_envs``); 0 only with ``clone``: the
+            cloned policy as it is.
+        out: the model file to write (.zip); its directory must exist.
+        algo: ``"maskable-ppo"`` (sb3-contrib's MaskablePPO, macro envs only)
+            or ``"ppo"``; None: MaskablePPO on the macro envs, PPO on the
+            velocity env.
+        env: ``"macro"`` (TerritoryCleaningMacro-v0), ``"macro-v1"``
+            (TerritoryCleaningMacro-v1: group, relocation and contact pushes
+            too) or ``"velocity"``.
+        seed: random seed in [0, 2**32): the same configuration and seed give
+            the same weights, bit for bit.
+        num_envs: parallel envs.
+        threads: C++ threads stepping the envs; None: min(num_envs, CPUs). No
+            effect on the result.
+        n_steps: rollout length per env [env steps]; None: 256.
+        policy: the network: ``"slots"`` (one MLP shared by the object slots),
+            ``"relations"`` (the same with each slot's neighbours; both macro
+            envs only) or ``"mlp"`` (SB3's MlpPolicy); None: slots on the
+            macro envs, mlp on the velocity env.
+        net_arch: hidden layer sizes [units]: of the per-slot embedding
+            (slots, relations) or of the policy and value MLPs (mlp).
+        tensorboard: a directory for TensorBoard logs (needs the tensorboard
+            package), or None for none.
+        progress: show a progress bar on stderr (the command's
+            ``--no-progress`` sets it False).
+        clone: first clone this scripted policy's actions (``"ordered"`` or
+            ``"extended"``, behaviour cloning), then run the reinforcement
+            learning from there (macro-v1 with maskable-ppo only); None: no
+            cloning.
+        clone_episodes: the teacher's episodes to clone.
+        clone_epochs: passes over the demonstrations.
+        dagger: DAgger rounds after cloning: the policy drives
+            ``clone_episodes // 2`` episodes, the teacher labels them, the
+            policy is cloned again on every row.
+        learning_rate: the reinforcement learning's learning rate, in (0, 1);
+            None: 3e-4, or 1e-4 after cloning.
+        distribution: the training layouts: ``"gap-mix"`` or ``"mixture"``
+            (``terraclean.distributions``); None with no ``scenario`` or
+            ``generator``: gap-mix.
+        scenario: train on one scenario: a built-in example name or a
+            scenario file.
+        generator: train on generated episodes: ``terraclean.generate``'s
+            keyword arguments (without ``seed``: each episode's reset seed
+            picks the scenario).
+
+    At most one of ``distribution``, ``scenario`` and ``generator`` is given.
+    """
+
+    timesteps: int
+    out: str | os.PathLike
+    algo: str | None = None
+    env: str = "macro"
+    seed: int = 0
+    num_envs: int = 8
+    threads: int | None = None
+    n_steps: int | None = None
+    policy: str | None = None
+    net_arch: Sequence[int] = (64, 64)
+    tensorboard: str | os.PathLike | None = None
+    progress: bool = True
+    clone: str | None = None
+    clone_episodes: int = 3000
+    clone_epochs: int = 20
+    dagger: int = 0
+    learning_rate: float | None = None
+    distribution: str | None = None
+    scenario: str | os.PathLike | None = None
+    generator: dict[str, Any] | None = None
+
+    def resolved(self) -> "TrainConfig":
+        """This configuration, checked, with the defaults that depend on the env filled in
+        (``algo``, ``policy``). Raises ValueError for settings that cannot be trained and
+        ImportError for a missing package; the messages name the command's options.
+        Imports nothing heavy."""
+        _check_values(self)
+        macro = self.env != "velocity"
+        config = dataclasses.replace(
+            self,
+            algo=self.algo or ("maskable-ppo" if macro else "ppo"),
+            policy=self.policy or ("slots" if macro else "mlp"),
+            net_arch=tuple(self.net_arch),
+            scenario=None if self.scenario is None else os.fspath(self.scenario),
+        )
+        _check_combination(config)
+        return config
 
 
-def _whole_number(text: str, least: int) -> int:
-    try:
-        value = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"must be a whole number, got {text!r}") from None
-    if value < least:
-        raise argparse.ArgumentTypeError(f"must be >= {least}, got {value}")
-    return value
+def _check_values(config: TrainConfig) -> None:
+    """Each setting on its own: what the command's argument types check."""
+    for option, value, choices in (("--algo", config.algo, ALGOS), ("--env", config.env, ENVS),
+                                   ("--policy", config.policy, POLICIES), ("--clone", config.clone, TEACHERS),
+                                   ("--distribution", config.distribution, DISTRIBUTIONS)):
+        if value is not None and value not in choices:
+            raise ValueError(f"{option} must be one of {', '.join(choices)}, got {value!r}")
+    for option, value, least, optional in (
+            ("--timesteps", config.timesteps, 0, False), ("--seed", config.seed, 0, False),
+            ("--num-envs", config.num_envs, 1, False), ("--threads", config.threads, 1, True),
+            ("--n-steps", config.n_steps, 1, True), ("--clone-episodes", config.clone_episodes, 1, False),
+            ("--clone-epochs", config.clone_epochs, 1, False), ("--dagger", config.dagger, 0, False)):
+        if value is None and optional:
+            continue
+        if not isinstance(value, int) or isinstance(value, bool) or value < least:
+            raise ValueError(f"{option} must be a whole number >= {least}, got {value!r}")
+    if config.seed >= 2**32:
+        raise ValueError(f"--seed must be in [0, 2**32), got {config.seed}")
+    if not config.net_arch or any(not isinstance(size, int) or size < 1 for size in config.net_arch):
+        raise ValueError(f"--net-arch: layer sizes must be >= 1, got {list(config.net_arch)!r}")
+    given = [option for option, value in (("--distribution", config.distribution), ("--scenario", config.scenario),
+                                          ("--generator", config.generator)) if value is not None]
+    if len(given) > 1:
+        raise ValueError(f"{' and '.join(given)} exclude each other: give one source of episodes")
+    if config.generator is not None and not isinstance(config.generator, dict):
+        raise ValueError(f"--generator must be a dict of terraclean.generate's arguments, got {config.generator!r}")
 
 
-def _positive_int(text: str) -> int:
-    return _whole_number(text, 1)
-
-
-def _count(text: str) -> int:
-    return _whole_number(text, 0)
-
-
-def _seed(text: str) -> int:
-    try:
-        value = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"must be a whole number, got {text!r}") from None
-    if not 0 <= value < 2**32:
-        raise argparse.ArgumentTypeError(f"must be in [0, 2**32), got {value}")
-    return value
-
-
-def _net_arch(text: str) -> list[int]:
-    try:
-        sizes = [int(part) for part in text.split(",")]
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"must be layer sizes like 64,64, got {text!r}") from None
-    if not sizes or any(size < 1 for size in sizes):
-        raise argparse.ArgumentTypeError(f"layer sizes must be >= 1, got {text!r}")
-    return sizes
-
-
-def _generator(text: str) -> dict:
-    try:
-        value = json.loads(text)
-    except json.JSONDecodeError as error:
-        raise argparse.ArgumentTypeError(f"must be a JSON object of terraclean.generate's arguments ({error})") from None
-    if not isinstance(value, dict):
-        raise argparse.ArgumentTypeError(f"must be a JSON object of terraclean.generate's arguments, got {text!r}")
-    if "seed" in value:
-        raise argparse.ArgumentTypeError("must not give 'seed': each episode's reset seed picks the scenario")
-    return value
-
-
-def build_parser() -> argparse.ArgumentParser:
-    parser = argparse.ArgumentParser(
-        prog=PROG,
-        description="Train a policy for terraclean's env with Stable-Baselines3 and save it as a .zip "
-                    "that terraclean.policies.load reads.",
-        epilog="Without --scenario or --generator, the episodes are the gap-mix distribution: 3 to 8 objects "
-               "on the 0.5 m circle, their smallest gap 0.25 to 2 times 2 R_MR (docs/learning.md).",
-    )
-    parser.add_argument("--algo", choices=ALGOS, default=None,
-                        help="maskable-ppo (sb3-contrib MaskablePPO, macro env only) or ppo "
-                             "(default: maskable-ppo on the macro env, ppo on the velocity env)")
-    parser.add_argument("--env", choices=ENVS, default="macro",
-                        help="the env: macro (TerritoryCleaningMacro-v0), macro-v1 (TerritoryCleaningMacro-v1: "
-                             "group, relocation and contact pushes too) or velocity (default: %(default)s)")
-    parser.add_argument("--timesteps", type=_count, required=True,
-                        help="env steps of reinforcement learning (rounded up to whole rollouts); 0 with --clone "
-                             "keeps the cloned policy as it is")
-    parser.add_argument("--out", required=True, help="the model file to write (.zip)")
-    parser.add_argument("--seed", type=_seed, default=0, help="random seed: the same arguments and seed give the same "
-                        "weights (default: %(default)s)")
-    parser.add_argument("--num-envs", type=_positive_int, default=8, help="parallel envs (default: %(default)s)")
-    parser.add_argument("--threads", type=_positive_int, default=None,
-                        help="C++ threads stepping the envs (default: min(num-envs, CPUs)); no effect on the result")
-    parser.add_argument("--n-steps", type=_positive_int, default=None,
-                        help="rollout length per env (default: 256)")
-    parser.add_argument("--policy", choices=POLICIES, default=None,
-                        help="the network: slots (one MLP shared by the object slots, macro env only), relations "
-                             "(the same with each slot's neighbours, macro env only) or mlp (SB3's MlpPolicy) "
-                             "(default: slots on the macro env, mlp on the velocity env)")
-    parser.add_argument("--net-arch", type=_net_arch, default=[64, 64],
-                        help="hidden layer sizes: of the per-slot embedding (slots) or of the policy and value "
-                             "MLPs (mlp) (default: 64,64)")
-    parser.add_argument("--tensorboard", metavar="DIR", default=None,
-                        help="write TensorBoard logs under DIR (needs the tensorboard package)")
-    parser.add_argument("--no-progress", action="store_true", help="no progress bar")
-    parser.add_argument("--clone", choices=("ordered", "extended"), default=None,
-                        help="first clone this scripted policy's actions (behaviour cloning), then run the "
-                             "reinforcement learning from there (macro-v1 with maskable-ppo only)")
-    parser.add_argument("--clone-episodes", type=_positive_int, default=3000,
-                        help="the teacher's episodes to clone (default: %(default)s)")
-    parser.add_argument("--clone-epochs", type=_positive_int, default=20,
-                        help="passes over the demonstrations (default: %(default)s)")
-    parser.add_argument("--dagger", type=_count, default=0, metavar="ROUNDS",
-                        help="DAgger rounds after cloning: the policy drives --clone-episodes / 2 episodes, the "
-                             "teacher labels them, the policy is cloned again on every row (default: %(default)s)")
-    parser.add_argument("--learning-rate", type=float, default=None,
-                        help="the reinforcement learning's learning rate (default: 3e-4, 1e-4 after --clone)")
-    episodes = parser.add_mutually_exclusive_group()
-    episodes.add_argument("--distribution", choices=DISTRIBUTIONS, default=None,
-                          help="gap-mix (the default) or mixture: gap-mix, the hard sweep's families and "
-                               "Kegelring-like clutter (docs/learning.md)")
-    episodes.add_argument("--scenario", metavar="NAME|PATH", default=None,
-                          help="train on one scenario: a built-in example name or a scenario file")
-    episodes.add_argument("--generator", metavar="JSON", type=_generator, default=None,
-                          help='train on generated episodes: terraclean.generate\'s arguments, e.g. '
-                               '\'{"objects": 8, "min_gap": 0.11}\'')
-    return parser
-
-
-def _check(parser: argparse.ArgumentParser, args: argparse.Namespace) -> None:
-    """Errors that argparse's types cannot see, before anything heavy is imported."""
-    macro = args.env != "velocity"
-    if args.algo is None:
-        args.algo = "maskable-ppo" if macro else "ppo"
-    if args.algo == "maskable-ppo" and not macro:
-        parser.error("--algo maskable-ppo needs --env macro or macro-v1 (action masks exist for macro actions only)")
-    if args.policy is None:
-        args.policy = "slots" if macro else "mlp"
-    if args.policy in ("slots", "relations") and not macro:
-        parser.error(f"--policy {args.policy} needs --env macro or macro-v1 (it gives each object slot its logits)")
-    if args.dagger and args.clone is None:
-        parser.error("--dagger needs --clone (it is a round of cloning)")
-    if args.clone is not None and (args.env != "macro-v1" or args.algo != "maskable-ppo"):
-        parser.error("--clone needs --env macro-v1 and --algo maskable-ppo (the teachers' actions are v1's)")
-    if args.timesteps == 0 and args.clone is None:
-        parser.error("--timesteps must be >= 1 (0 only with --clone: the cloned policy as it is)")
-    if args.learning_rate is not None and not (0.0 < args.learning_rate < 1.0):
-        parser.error(f"--learning-rate must be in (0, 1), got {args.learning_rate}")
-    out = Path(args.out)
+def _check_combination(config: TrainConfig) -> None:
+    """What the settings allow together, and the packages they need; algo and policy resolved."""
+    macro = config.env != "velocity"
+    if config.algo == "maskable-ppo" and not macro:
+        raise ValueError("--algo maskable-ppo needs --env macro or macro-v1 (action masks exist for macro actions only)")
+    if config.policy in ("slots", "relations") and not macro:
+        raise ValueError(f"--policy {config.policy} needs --env macro or macro-v1 (it gives each object slot its logits)")
+    if config.dagger and config.clone is None:
+        raise ValueError("--dagger needs --clone (it is a round of cloning)")
+    if config.clone is not None and (config.env != "macro-v1" or config.algo != "maskable-ppo"):
+        raise ValueError("--clone needs --env macro-v1 and --algo maskable-ppo (the teachers' actions are v1's)")
+    if config.timesteps == 0 and config.clone is None:
+        raise ValueError("--timesteps must be >= 1 (0 only with --clone: the cloned policy as it is)")
+    if config.learning_rate is not None and not (0.0 < config.learning_rate < 1.0):
+        raise ValueError(f"--learning-rate must be in (0, 1), got {config.learning_rate}")
+    out = Path(config.out)
     if out.is_dir():
-        parser.error(f"--out {args.out!r} is a directory; give a file name such as model.zip")
+        raise ValueError(f"--out {os.fspath(config.out)!r} is a directory; give a file name such as model.zip")
     if not out.resolve().parent.is_dir():
-        parser.error(f"--out {args.out!r}: the directory {str(out.parent)!r} does not exist")
-    if args.scenario is not None:
+        raise ValueError(f"--out {os.fspath(config.out)!r}: the directory {str(out.parent)!r} does not exist")
+    if config.scenario is not None:
         import terraclean
 
         try:
-            terraclean.Scenario.load(args.scenario)
+            terraclean.Scenario.load(config.scenario)
         except Exception as error:  # noqa: BLE001  (any load error is the user's argument)
-            parser.error(f"--scenario {args.scenario!r}: {error}")
-    if args.generator is not None:
+            raise ValueError(f"--scenario {config.scenario!r}: {error}") from None
+    if config.generator is not None:
         import terraclean
 
         try:
-            terraclean.generate(seed=0, **args.generator)
+            terraclean.generate(seed=0, **config.generator)
         except (TypeError, ValueError) as error:
-            parser.error(f"--generator: {error}")
-    if args.tensorboard is not None and importlib.util.find_spec("tensorboard") is None:
-        parser.error("--tensorboard needs the tensorboard package: pip install tensorboard")
-    needed = ("torch", "stable_baselines3") + (("sb3_contrib",) if args.algo == "maskable-ppo" else ())
+            raise ValueError(f"--generator: {error}") from None
+    if config.tensorboard is not None and importlib.util.find_spec("tensorboard") is None:
+        raise ImportError("--tensorboard needs the tensorboard package: pip install tensorboard")
+    needed = ("torch", "stable_baselines3") + (("sb3_contrib",) if config.algo == "maskable-ppo" else ())
     missing = [name for name in needed if importlib.util.find_spec(name) is None]
     if missing:
-        parser.error(f"training needs {', '.join(missing)}: pip install torch stable-baselines3 sb3-contrib")
+        raise ImportError(f"training needs {', '.join(missing)}: pip install torch stable-baselines3 sb3-contrib")
 
 
-def _distribution(args: argparse.Namespace) -> dict[str, Any]:
-    if args.scenario is not None:
-        return {"kind": "scenario", "scenario": args.scenario}
-    if args.generator is not None:
-        return {"kind": "generator", "generator": args.generator}
-    if args.distribution == "mixture":
+# -- training -------------------------------------------------------------------
+
+
+def _distribution(config: TrainConfig) -> dict[str, Any]:
+    if config.scenario is not None:
+        return {"kind": "scenario", "scenario": config.scenario}
+    if config.generator is not None:
+        return {"kind": "generator", "generator": config.generator}
+    if config.distribution == "mixture":
         return json.loads(json.dumps(MIXTURE_DISTRIBUTION))
     return dict(DEFAULT_DISTRIBUTION)
 
@@ -298,8 +314,12 @@ def _vec_normalize_record(vec_normalize) -> dict[str, Any]:
     }
 
 
-def train(args: argparse.Namespace) -> dict[str, Any]:
-    """Trains as ``args`` say and writes the model; returns its terraclean.json record."""
+def train(config: TrainConfig) -> dict[str, Any]:
+    """Trains as ``config`` says and writes the model to ``config.out``; returns its terraclean.json record.
+
+    Raises what ``TrainConfig.resolved`` raises before anything heavy is imported. The file is
+    written whole or not at all: on any error, or KeyboardInterrupt, it is as it was."""
+    config = config.resolved()
     import torch
     from stable_baselines3 import PPO
     from stable_baselines3.common.utils import set_random_seed
@@ -308,21 +328,21 @@ def train(args: argparse.Namespace) -> dict[str, Any]:
     import terraclean
     from terraclean.vector import TerritoryCleaningVectorEnv
 
-    distribution = _distribution(args)
-    env_kwargs = _env_kwargs(args.env)
-    hyperparameters = dict(HYPERPARAMETERS[args.algo])
-    if args.n_steps is not None:
-        hyperparameters["n_steps"] = args.n_steps
-    if args.clone is not None:
+    distribution = _distribution(config)
+    env_kwargs = _env_kwargs(config.env)
+    hyperparameters = dict(HYPERPARAMETERS[config.algo])
+    if config.n_steps is not None:
+        hyperparameters["n_steps"] = config.n_steps
+    if config.clone is not None:
         # Tune the cloned policy rather than relearn it: smaller steps, no entropy bonus.
         hyperparameters.update(CLONED_HYPERPARAMETERS)
-    if args.learning_rate is not None:
-        hyperparameters["learning_rate"] = args.learning_rate
-    rollout = hyperparameters["n_steps"] * args.num_envs
+    if config.learning_rate is not None:
+        hyperparameters["learning_rate"] = config.learning_rate
+    rollout = hyperparameters["n_steps"] * config.num_envs
     if rollout % hyperparameters["batch_size"] != 0:
         hyperparameters["batch_size"] = rollout if rollout < hyperparameters["batch_size"] else \
             max(d for d in range(1, hyperparameters["batch_size"] + 1) if rollout % d == 0)
-    threads = args.threads or min(args.num_envs, os.cpu_count() or 1)
+    threads = config.threads or min(config.num_envs, os.cpu_count() or 1)
 
     # Reproducibility: one torch thread and deterministic kernels; restored afterwards.
     torch_threads = torch.get_num_threads()
@@ -332,88 +352,88 @@ def train(args: argparse.Namespace) -> dict[str, Any]:
     began = time.perf_counter()
     venv = None
     try:
-        set_random_seed(args.seed)
+        set_random_seed(config.seed)
         episodes = distribution_kwargs(distribution)
-        vector_env = TerritoryCleaningVectorEnv(args.num_envs, num_threads=threads, **episodes, **env_kwargs)
+        vector_env = TerritoryCleaningVectorEnv(config.num_envs, num_threads=threads, **episodes, **env_kwargs)
         venv = vector_env.to_sb3()
         vec_normalize = None
-        if args.algo == "ppo" and args.env == "velocity":
+        if config.algo == "ppo" and config.env == "velocity":
             venv = vec_normalize = VecNormalize(venv, norm_obs=True, norm_reward=True, gamma=hyperparameters["gamma"])
-        if args.algo == "maskable-ppo":
+        if config.algo == "maskable-ppo":
             from sb3_contrib import MaskablePPO as Algorithm
         else:
             Algorithm = PPO
-        if args.policy in ("slots", "relations"):
+        if config.policy in ("slots", "relations"):
             from terraclean.policies import learned
 
-            masked = args.algo == "maskable-ppo"
-            if args.policy == "slots":
+            masked = config.algo == "maskable-ppo"
+            if config.policy == "slots":
                 network = learned.MaskableSlotPolicy if masked else learned.SlotPolicy
             else:
                 network = learned.MaskableRelationSlotPolicy if masked else learned.RelationSlotPolicy
         else:
             network = "MlpPolicy"
         model = Algorithm(
-            network, venv, seed=args.seed, device="cpu", verbose=0,
-            tensorboard_log=args.tensorboard,
-            policy_kwargs={"net_arch": list(args.net_arch)},
+            network, venv, seed=config.seed, device="cpu", verbose=0,
+            tensorboard_log=config.tensorboard,
+            policy_kwargs={"net_arch": list(config.net_arch)},
             **hyperparameters,
         )
         cloned = None
-        if args.clone is not None:
+        if config.clone is not None:
             from terraclean.commands import cloning
 
             data = cloning.demonstrations(
-                args.clone, args.clone_episodes, env_kwargs={**episodes, **env_kwargs},
-                seed=CLONE_SEED_OFFSET + args.seed, gamma=hyperparameters["gamma"], progress=not args.no_progress)
-            losses = cloning.clone(model.policy, data, epochs=args.clone_epochs, seed=args.seed,
-                                   progress=not args.no_progress)
+                config.clone, config.clone_episodes, env_kwargs={**episodes, **env_kwargs},
+                seed=CLONE_SEED_OFFSET + config.seed, gamma=hyperparameters["gamma"], progress=config.progress)
+            losses = cloning.clone(model.policy, data, epochs=config.clone_epochs, seed=config.seed,
+                                   progress=config.progress)
             teacher_cleared = data.cleared
             rounds = []
-            for round_ in range(1, args.dagger + 1):
+            for round_ in range(1, config.dagger + 1):
                 driven = cloning.demonstrations(
-                    args.clone, max(1, args.clone_episodes // 2), env_kwargs={**episodes, **env_kwargs},
-                    seed=CLONE_SEED_OFFSET + args.seed + round_ * args.clone_episodes,
-                    gamma=hyperparameters["gamma"], progress=not args.no_progress,
+                    config.clone, max(1, config.clone_episodes // 2), env_kwargs={**episodes, **env_kwargs},
+                    seed=CLONE_SEED_OFFSET + config.seed + round_ * config.clone_episodes,
+                    gamma=hyperparameters["gamma"], progress=config.progress,
                     driver=cloning.student(model.policy))
                 data = data + driven
-                losses = cloning.clone(model.policy, data, epochs=args.clone_epochs, seed=args.seed + round_,
-                                       progress=not args.no_progress)
+                losses = cloning.clone(model.policy, data, epochs=config.clone_epochs, seed=config.seed + round_,
+                                       progress=config.progress)
                 rounds.append({"episodes": driven.episodes, "student_cleared": driven.cleared,
                                "agreement": round(float(losses["agreement"]), 6)})
-            cloned = {"teacher": args.clone, "episodes": data.episodes, "teacher_cleared": teacher_cleared,
-                      "steps": len(data), "epochs": args.clone_epochs, "dagger": rounds,
+            cloned = {"teacher": config.clone, "episodes": data.episodes, "teacher_cleared": teacher_cleared,
+                      "steps": len(data), "epochs": config.clone_epochs, "dagger": rounds,
                       **{key: round(float(value), 6) for key, value in losses.items()}}
-        if args.timesteps > 0:
-            callbacks = [] if args.no_progress else [_progress_callback(args.timesteps)]
-            model.learn(total_timesteps=args.timesteps, callback=callbacks,
-                        tb_log_name=f"{args.algo}-{args.env}", progress_bar=False)
+        if config.timesteps > 0:
+            callbacks = [] if not config.progress else [_progress_callback(config.timesteps)]
+            model.learn(total_timesteps=config.timesteps, callback=callbacks,
+                        tb_log_name=f"{config.algo}-{config.env}", progress_bar=False)
         wall_seconds = time.perf_counter() - began
         record = {
             "format": model_file.METADATA_FORMAT,
             "version": model_file.METADATA_VERSION,
-            "algo": args.algo,
+            "algo": config.algo,
             "action_mode": env_kwargs["action_mode"],
             "env_kwargs": env_kwargs,
             "observation_shape": list(vector_env.single_observation_space.shape),
-            "action_space": (int(vector_env.single_action_space.n) if args.env != "velocity"
+            "action_space": (int(vector_env.single_action_space.n) if config.env != "velocity"
                              else list(vector_env.single_action_space.shape)),
             "vec_normalize": _vec_normalize_record(vec_normalize) if vec_normalize is not None else None,
             "training": {
                 "distribution": distribution,
-                "timesteps": int(args.timesteps),
+                "timesteps": int(config.timesteps),
                 "timesteps_done": int(model.num_timesteps),
-                "seed": int(args.seed),
-                "num_envs": int(args.num_envs),
-                "policy": args.policy,
-                "net_arch": list(args.net_arch),
+                "seed": int(config.seed),
+                "num_envs": int(config.num_envs),
+                "policy": config.policy,
+                "net_arch": list(config.net_arch),
                 "hyperparameters": hyperparameters,
                 "cloning": cloned,
                 "wall_seconds": round(wall_seconds, 1),
                 "terraclean_version": terraclean.__version__,
             },
         }
-        model_file.save(model, record, args.out)
+        model_file.save(model, record, config.out)
         return record
     finally:
         if venv is not None:
@@ -422,21 +442,143 @@ def train(args: argparse.Namespace) -> dict[str, Any]:
         torch.use_deterministic_algorithms(deterministic)
 
 
+# -- the command ------------------------------------------------------------------
+
+
+def _whole_number(text: str, least: int) -> int:
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"must be a whole number, got {text!r}") from None
+    if value < least:
+        raise argparse.ArgumentTypeError(f"must be >= {least}, got {value}")
+    return value
+
+
+def _positive_int(text: str) -> int:
+    return _whole_number(text, 1)
+
+
+def _count(text: str) -> int:
+    return _whole_number(text, 0)
+
+
+def _seed(text: str) -> int:
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"must be a whole number, got {text!r}") from None
+    if not 0 <= value < 2**32:
+        raise argparse.ArgumentTypeError(f"must be in [0, 2**32), got {value}")
+    return value
+
+
+def _net_arch(text: str) -> list[int]:
+    try:
+        sizes = [int(part) for part in text.split(",")]
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"must be layer sizes like 64,64, got {text!r}") from None
+    if not sizes or any(size < 1 for size in sizes):
+        raise argparse.ArgumentTypeError(f"layer sizes must be >= 1, got {text!r}")
+    return sizes
+
+
+def _generator(text: str) -> dict:
+    try:
+        value = json.loads(text)
+    except json.JSONDecodeError as error:
+        raise argparse.ArgumentTypeError(f"must be a JSON object of terraclean.generate's arguments ({error})") from None
+    if not isinstance(value, dict):
+        raise argparse.ArgumentTypeError(f"must be a JSON object of terraclean.generate's arguments, got {text!r}")
+    if "seed" in value:
+        raise argparse.ArgumentTypeError("must not give 'seed': each episode's reset seed picks the scenario")
+    return value
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(
+        prog=PROG,
+        description="Train a policy for terraclean's env with Stable-Baselines3 and save it as a .zip "
+                    "that terraclean.policies.load reads.",
+        epilog="Without --scenario or --generator, the episodes are the gap-mix distribution: 3 to 8 objects "
+               "on the 0.5 m circle, their smallest gap 0.25 to 2 times 2 R_MR (docs/learning.md).",
+    )
+    parser.add_argument("--algo", choices=ALGOS, default=None,
+                        help="maskable-ppo (sb3-contrib MaskablePPO, macro env only) or ppo "
+                             "(default: maskable-ppo on the macro env, ppo on the velocity env)")
+    parser.add_argument("--env", choices=ENVS, default=TrainConfig.env,
+                        help="the env: macro (TerritoryCleaningMacro-v0), macro-v1 (TerritoryCleaningMacro-v1: "
+                             "group, relocation and contact pushes too) or velocity (default: %(default)s)")
+    parser.add_argument("--timesteps", type=_count, required=True,
+                        help="env steps of reinforcement learning (rounded up to whole rollouts); 0 with --clone "
+                             "keeps the cloned policy as it is")
+    parser.add_argument("--out", required=True, help="the model file to write (.zip)")
+    parser.add_argument("--seed", type=_seed, default=TrainConfig.seed,
+                        help="random seed: the same arguments and seed give the same weights (default: %(default)s)")
+    parser.add_argument("--num-envs", type=_positive_int, default=TrainConfig.num_envs,
+                        help="parallel envs (default: %(default)s)")
+    parser.add_argument("--threads", type=_positive_int, default=None,
+                        help="C++ threads stepping the envs (default: min(num-envs, CPUs)); no effect on the result")
+    parser.add_argument("--n-steps", type=_positive_int, default=None,
+                        help="rollout length per env (default: 256)")
+    parser.add_argument("--policy", choices=POLICIES, default=None,
+                        help="the network: slots (one MLP shared by the object slots, macro env only), relations "
+                             "(the same with each slot's neighbours, macro env only) or mlp (SB3's MlpPolicy) "
+                             "(default: slots on the macro env, mlp on the velocity env)")
+    parser.add_argument("--net-arch", type=_net_arch, default=list(TrainConfig.net_arch),
+                        help="hidden layer sizes: of the per-slot embedding (slots) or of the policy and value "
+                             "MLPs (mlp) (default: 64,64)")
+    parser.add_argument("--tensorboard", metavar="DIR", default=None,
+                        help="write TensorBoard logs under DIR (needs the tensorboard package)")
+    parser.add_argument("--no-progress", action="store_true", help="no progress bar")
+    parser.add_argument("--clone", choices=TEACHERS, default=None,
+                        help="first clone this scripted policy's actions (behaviour cloning), then run the "
+                             "reinforcement learning from there (macro-v1 with maskable-ppo only)")
+    parser.add_argument("--clone-episodes", type=_positive_int, default=TrainConfig.clone_episodes,
+                        help="the teacher's episodes to clone (default: %(default)s)")
+    parser.add_argument("--clone-epochs", type=_positive_int, default=TrainConfig.clone_epochs,
+                        help="passes over the demonstrations (default: %(default)s)")
+    parser.add_argument("--dagger", type=_count, default=TrainConfig.dagger, metavar="ROUNDS",
+                        help="DAgger rounds after cloning: the policy drives --clone-episodes / 2 episodes, the "
+                             "teacher labels them, the policy is cloned again on every row (default: %(default)s)")
+    parser.add_argument("--learning-rate", type=float, default=None,
+                        help="the reinforcement learning's learning rate (default: 3e-4, 1e-4 after --clone)")
+    episodes = parser.add_mutually_exclusive_group()
+    episodes.add_argument("--distribution", choices=DISTRIBUTIONS, default=None,
+                          help="gap-mix (the default) or mixture: gap-mix, the hard sweep's families and "
+                               "Kegelring-like clutter (docs/learning.md)")
+    episodes.add_argument("--scenario", metavar="NAME|PATH", default=None,
+                          help="train on one scenario: a built-in example name or a scenario file")
+    episodes.add_argument("--generator", metavar="JSON", type=_generator, default=None,
+                          help='train on generated episodes: terraclean.generate\'s arguments, e.g. '
+                               '\'{"objects": 8, "min_gap": 0.11}\'')
+    return parser
+
+
+def _config(parser: argparse.ArgumentParser, args: argparse.Namespace) -> TrainConfig:
+    """The parsed arguments as a resolved TrainConfig; a usage error (exit status 2) where they cannot be trained."""
+    options = dict(vars(args))
+    progress = not options.pop("no_progress")
+    try:
+        return TrainConfig(**options, progress=progress).resolved()
+    except (ValueError, ImportError) as error:
+        parser.error(str(error))
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     parser = build_parser()
     try:
-        args = parser.parse_args(list(sys.argv[1:] if argv is None else argv))
-        _check(parser, args)
+        config = _config(parser, parser.parse_args(list(sys.argv[1:] if argv is None else argv)))
     except SystemExit as exit_:  # argparse's usage errors (status 2) and --help (0)
         return int(exit_.code or 0)
     try:
-        record = train(args)
+        record = train(config)
     except KeyboardInterrupt:
-        print(f"{PROG}: interrupted; {args.out} was not written", file=sys.stderr)
+        print(f"{PROG}: interrupted; {config.out} was not written", file=sys.stderr)
         return 130
     seconds = record["training"]["wall_seconds"]
-    print(f"trained {args.algo} on the {args.env} env for {record['training']['timesteps_done']} steps "
-          f"in {seconds:.0f} s; wrote {args.out}")
+    print(f"trained {config.algo} on the {config.env} env for {record['training']['timesteps_done']} steps "
+          f"in {seconds:.0f} s; wrote {config.out}")
     return 0
 
 
