@@ -29,19 +29,57 @@ std::uint64_t fnv1a(const std::string& bytes) {
 }
 
 TEST(Rng, KnownSequenceOnEveryMachine) {
-  // xoshiro256** seeded by SplitMix64(0): fixed by the algorithm, not the platform.
-  Rng rng(0);
-  const std::uint64_t first = rng.next_u64();
-  Rng again(0);
-  EXPECT_EQ(again.next_u64(), first);
-  Rng other(1);
-  EXPECT_NE(other.next_u64(), first);
+  // xoshiro256** 1.0 seeded by SplitMix64, so the values below follow from the two
+  // algorithms' published definitions alone, not from the compiler, the standard
+  // library or the machine. They were computed once by an implementation of those
+  // definitions written apart from rng.cpp, whose SplitMix64(0) gives the
+  // published first outputs 0xe220a8397b1dcdaf, 0x6e789e6aa1b965f4, 0x06c45d188009454f.
+  // A change here changes every generated scenario: see BytesAreFixedAcrossMachines.
+  const std::uint64_t from_seed_0[] = {0x99ec5f36cb75f2b4ULL, 0xbf6e1f784956452aULL, 0x1a5f849d4933e6e0ULL,
+                                       0x6aa594f1262d2d2cULL};
+  const std::uint64_t from_seed_1[] = {0xb3f2af6d0fc710c5ULL, 0x853b559647364ceaULL, 0x92f89756082a4514ULL,
+                                       0x642e1c7bc266a3a7ULL};
+  Rng zero(0);
+  for (const std::uint64_t expected : from_seed_0) {
+    EXPECT_EQ(zero.next_u64(), expected);
+  }
+  Rng one(1);
+  for (const std::uint64_t expected : from_seed_1) {
+    EXPECT_EQ(one.next_u64(), expected);
+  }
+
+  // uniform(): the top 53 bits of the next draw times 2^-53, exactly (the first draw
+  // of seed 42 is 0x15780b2e0c2ec716).
+  const double uniform_from_seed_42[] = {0x1.5780b2e0c2ec0p-4, 0x1.84136619b444ep-2, 0x1.5c2ea66473c93p-1,
+                                         0x1.d9715a8e0766cp-1};
   Rng unit(42);
+  for (const double expected : uniform_from_seed_42) {
+    EXPECT_EQ(unit.uniform(), expected);
+  }
+
+  // below(bound): a draw under (2^64 - bound) mod bound is rejected, the next one taken
+  // modulo bound. With bound 7 (threshold 2) no draw of seed 42 is rejected...
+  const std::uint64_t dice_from_seed_42[] = {2, 1, 5, 4, 4, 1, 2, 0, 5, 5};
+  Rng dice(42);
+  for (const std::uint64_t expected : dice_from_seed_42) {
+    EXPECT_EQ(dice.below(7), expected);
+  }
+  // ...with bound 2^63 + 1 (threshold 2^63 - 1) seed 7's second draw, 0x475c3d964f482cd2,
+  // is: the results are its draws 1, 3, 4 and 5, each minus the bound.
+  const std::uint64_t bound = (std::uint64_t{1} << 63) + 1;
+  const std::uint64_t wide_from_seed_7[] = {0x3358faf74ef97659ULL, 0x56f1d349952c7995ULL, 0x7b2938731e80723fULL,
+                                            0x7da904ec7e540317ULL};
+  Rng wide(7);
+  for (const std::uint64_t expected : wide_from_seed_7) {
+    EXPECT_EQ(wide.below(bound), expected);
+  }
+
+  Rng range(42);
   for (int i = 0; i < 10000; ++i) {
-    const double u = unit.uniform();
+    const double u = range.uniform();
     ASSERT_GE(u, 0.0);
     ASSERT_LT(u, 1.0);
-    ASSERT_LT(unit.below(7), 7u);
+    ASSERT_LT(range.below(7), 7u);
   }
 }
 
