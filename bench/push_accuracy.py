@@ -16,6 +16,7 @@ import math
 import statistics
 
 import terraclean
+from terraclean import _core
 
 
 def lateral_error(scenario: terraclean.Scenario) -> tuple[float, str]:
@@ -35,7 +36,7 @@ def main() -> None:
         errors, cleared = [], 0
         for seed in range(1, args.seeds + 1):
             document = terraclean.generate(
-                seed=seed, objects=1, territory="circle:0.5", min_gap=0.22, boundary_gap=0.1
+                seed=seed, objects=1, territory="circle:0.5", min_gap=2 * _core.DEFAULT_MANEUVER_RADIUS, boundary_gap=0.1
             ).to_dict()
             if shape == "box":
                 document["objects"][0].update(shape="box", size=[0.05, 0.05], angle=0.3 * seed, radius=0.0355)

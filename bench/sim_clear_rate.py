@@ -17,12 +17,16 @@ import statistics
 import sys
 
 import terraclean
+from terraclean import _core
 
 try:
     from tqdm import tqdm
 except ImportError:  # progress is optional
     def tqdm(iterable, **_):
         return iterable
+
+
+TWO_R_MR = 2 * _core.DEFAULT_MANEUVER_RADIUS  # the paper's sufficient gap [m], for generate's robot
 
 
 def main() -> int:
@@ -39,7 +43,7 @@ def main() -> int:
     wall_times = []
     for seed in tqdm(range(1, args.seeds + 1), desc="runs", unit="run"):
         scenario = terraclean.generate(
-            seed=seed, objects=args.objects, territory=args.territory, min_gap=0.22, boundary_gap=0.22
+            seed=seed, objects=args.objects, territory=args.territory, min_gap=TWO_R_MR, boundary_gap=TWO_R_MR
         )
         if args.time_limit is not None:
             document = scenario.to_dict()

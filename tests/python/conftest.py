@@ -9,6 +9,8 @@ from pathlib import Path
 
 import pytest
 
+from terraclean import _core
+
 REPO = Path(__file__).resolve().parents[2]
 
 
@@ -31,7 +33,7 @@ def valid_dict() -> dict:
         "version": 1,
         "name": "fixture",
         "territory": {"circle": {"center": [0, 0], "radius": 0.5}},
-        "robot": {"pose": [0.0, 0.0, 0.0], "maneuver_radius": 0.11},
+        "robot": {"pose": [0.0, 0.0, 0.0], "maneuver_radius": _core.DEFAULT_MANEUVER_RADIUS},
         "objects": [
             {"id": "can1", "position": [0.25, 0.1], "radius": 0.035},
             {"id": "box1", "position": [-0.2, 0.2], "radius": 0.05, "shape": "box", "size": [0.07, 0.07]},

@@ -12,6 +12,7 @@ import pytest
 from gymnasium.utils.env_checker import check_env
 
 import terraclean  # noqa: F401  (registers the envs)
+from terraclean import _core
 
 ENV_ID = "terraclean/TerritoryCleaning-v0"
 MACRO_ID = "terraclean/TerritoryCleaningMacro-v0"
@@ -83,7 +84,7 @@ def test_driving_into_a_can_is_rewarded():
     scenario = terraclean.Scenario.from_dict({
         "format": "terraclean-scenario", "version": 1,
         "territory": {"circle": {"center": [0, 0], "radius": 0.5}},
-        "robot": {"pose": [0.1, 0.0, 0.0], "maneuver_radius": 0.11},
+        "robot": {"pose": [0.1, 0.0, 0.0], "maneuver_radius": _core.DEFAULT_MANEUVER_RADIUS},
         "objects": [{"id": "can", "position": [0.32, 0.0], "radius": 0.035}],
     })
     env = gymnasium.make(ENV_ID, scenario=scenario, **NO_JITTER)

@@ -8,6 +8,7 @@ import subprocess
 import pytest
 
 import terraclean
+from terraclean import _core
 
 
 def test_same_arguments_same_bytes():
@@ -54,7 +55,7 @@ def test_wrong_argument_types_name_the_argument(kwargs):
 
 # -- layouts: the paper's failure cases ---------------------------------------
 
-R_MR = 0.11
+R_MR = _core.DEFAULT_MANEUVER_RADIUS  # terraclean.generate's robot [m]
 
 
 def _edge_gap(a, b) -> float:
