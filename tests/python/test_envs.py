@@ -259,10 +259,14 @@ def test_bad_macro_actions_are_named(action, message):
 
 
 def test_macro_accepts_numpy_integers():
-    env = gymnasium.make(MACRO_ID)
-    env.reset(seed=0)
+    with_numpy, with_int = gymnasium.make(MACRO_ID), gymnasium.make(MACRO_ID)
+    with_numpy.reset(seed=0)
+    with_int.reset(seed=0)
     for action in (np.int64(0), np.int32(1), np.array(2)):
-        env.step(action)
+        observation, *outcome, info = with_numpy.step(action)
+        expected_observation, *expected_outcome, expected_info = with_int.step(int(action))
+        np.testing.assert_array_equal(observation, expected_observation)  # the same macro action as the int
+        assert outcome == expected_outcome and info == expected_info
 
 
 # Episodes --------------------------------------------------------------------
