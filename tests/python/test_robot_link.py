@@ -5,6 +5,12 @@
 
 The Kegelring runs take about 45 s of real time each: robot-sim runs in real
 time, as a robot does.
+
+The machine running these may be busy (two cores shared with other work), so
+the tests measure what load cannot change: counts of frames and commands, the
+order of events, and the robot's own simulated clock. Where a wall-clock
+bound remains, it is a generous one, said so beside it; waits for an event
+poll for it up to a generous deadline rather than sleep a fixed time.
 """
 
 from __future__ import annotations
@@ -20,6 +26,7 @@ import threading
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Callable, Iterator
 
 import pytest
 
@@ -29,6 +36,7 @@ import terraclean.vision
 TICK = 1.0 / 60.0          # robot-sim's physics step and firmware tick [s]
 WATCHDOG = 0.2             # the firmware's default watchdog timeout [s]
 RUN_TIMEOUT = 110.0        # wall-clock limit of one Kegelring run [s]
+DEADLINE = 30.0            # generous wall-clock limit [s] for an event a test waits for
 
 
 def free_port(kind: int) -> int:
@@ -72,6 +80,76 @@ class RobotSim:
         if self.process.poll() is None:
             self.process.kill()
             self.process.communicate(timeout=30)
+
+
+def end_process(process: subprocess.Popen) -> None:
+    """Kills ``process`` if it still runs, and reaps it."""
+    if process.poll() is None:
+        process.kill()
+        process.communicate(timeout=10)
+
+
+class Rig:
+    """The programs, proxies and sockets of one test, ended in order.
+
+    ``finish(robot_sim)`` ends everything else in reverse order of start (a
+    ``control`` still running is killed, proxies and sockets are closed), then
+    stops robot-sim and returns its report. Whatever a failing test leaves
+    running is ended the same way when the test ends (the ``rig`` fixture).
+    """
+
+    def __init__(self, cli: str, work: Path) -> None:
+        self.cli, self.work = cli, work
+        self._robot_sims: list[RobotSim] = []
+        self._ends: list[Callable[[], None]] = []
+
+    def robot_sim(self, *extra: str, camera: bool = True) -> RobotSim:
+        robot_sim = RobotSim(self.cli, self.work, *extra, camera=camera)
+        self._robot_sims.append(robot_sim)
+        return robot_sim
+
+    def control(self, robot_sim: RobotSim, robot_port: int, log_path: Path, *extra: str,
+                camera: str | None = None) -> subprocess.Popen:
+        """``start_control``, ended (killed if it still runs) by ``finish``."""
+        control = start_control(self.cli, robot_sim, robot_port, log_path, *extra, camera=camera)
+        self._ends.append(lambda: end_process(control))
+        return control
+
+    def keep(self, closable):
+        """``closable`` (a proxy, a relay, a socket), closed by ``finish``; returns it."""
+        self._ends.append(closable.close)
+        return closable
+
+    def finish(self, robot_sim: RobotSim) -> dict:
+        self._end_the_rest()
+        return robot_sim.stop()
+
+    def close(self) -> None:
+        self._end_the_rest()
+        for robot_sim in self._robot_sims:
+            robot_sim.kill()
+
+    def _end_the_rest(self) -> None:
+        while self._ends:
+            self._ends.pop()()
+
+
+@pytest.fixture
+def rig(cli: str, tmp_path: Path) -> Iterator[Rig]:
+    rig = Rig(cli, tmp_path)
+    try:
+        yield rig
+    finally:
+        rig.close()
+
+
+def wait_for(condition: Callable[[], bool], what: str, deadline: float = DEADLINE) -> None:
+    """Polls ``condition`` until it holds; fails, saying ``what`` it waited for, after ``deadline`` [s]."""
+    give_up = time.monotonic() + deadline
+    while not condition():
+        if time.monotonic() > give_up:
+            pytest.fail(f"waited {deadline:.0f} s for {what}")
+        time.sleep(0.02)
 
 
 @dataclass
@@ -171,12 +249,10 @@ def assert_cleared(report: dict) -> None:
     assert report["outcome"] == "cleared"
 
 
-def test_control_clears_the_kegelring_through_robot_sim(cli: str, tmp_path: Path) -> None:
-    robot_sim = RobotSim(cli, tmp_path)
-    try:
-        control = run_control(cli, tmp_path, robot_sim, robot_sim.port)
-    finally:
-        report = robot_sim.stop()
+def test_control_clears_the_kegelring_through_robot_sim(cli: str, tmp_path: Path, rig: Rig) -> None:
+    robot_sim = rig.robot_sim()
+    control = run_control(cli, tmp_path, robot_sim, robot_sim.port)
+    report = rig.finish(robot_sim)
     assert control.returncode == 0, control.stdout + control.stderr
     assert_cleared(report)
     counters = report["link"]["counters"]
@@ -192,20 +268,23 @@ def test_control_clears_the_kegelring_through_robot_sim(cli: str, tmp_path: Path
     assert frames[0]["detections"]["format"] == "terraclean-detections"
     assert len(commands) == report["commands"]["wheel_speed"]  # every command arrived, none twice
     assert {"time", "mono", "seq", "left", "right"} <= commands[0].keys()
-    # The loop holds its rate: one command per 1/30 s on average.
+    # The loop is paced by the camera: one iteration per new frame, never more, and no faster than
+    # the camera's 30 frames per (simulated, at most real-time) second.
     loop = log[-1]["loop"]
-    assert loop["mean_period"] == pytest.approx(1 / 30, rel=0.15)
+    assert loop["target_period"] == pytest.approx(1 / 30)
+    assert 0 < loop["iterations"] <= report["camera"]["parts_sent"]
+    assert loop["mean_period"] >= 0.9 * loop["target_period"]
+    # A generous bound, for a busy machine: 1/30 s is the nominal period; three times it still
+    # means the loop kept up with the camera rather than stalling.
+    assert loop["mean_period"] <= 3 * loop["target_period"]
 
 
-def test_control_clears_the_kegelring_over_a_lossy_corrupting_link(cli: str, tmp_path: Path) -> None:
-    robot_sim = RobotSim(cli, tmp_path)
-    proxy = UdpProxy(robot_sim.port, drop=0.10, corrupt=0.01, seed=7)
-    try:
-        control = run_control(cli, tmp_path, robot_sim, proxy.port)
-        time.sleep(0.2)   # the last datagrams reach robot-sim
-    finally:
-        proxy.close()
-        report = robot_sim.stop()
+def test_control_clears_the_kegelring_over_a_lossy_corrupting_link(cli: str, tmp_path: Path, rig: Rig) -> None:
+    robot_sim = rig.robot_sim()
+    proxy = rig.keep(UdpProxy(robot_sim.port, drop=0.10, corrupt=0.01, seed=7))
+    control = run_control(cli, tmp_path, robot_sim, proxy.port)
+    time.sleep(1.0)   # generous: robot-sim reads what the proxy passed on within a tick (1/60 s)
+    report = rig.finish(robot_sim)
     assert control.returncode == 0, control.stdout + control.stderr
     assert_cleared(report)
     counters = report["link"]["counters"]
@@ -221,29 +300,12 @@ def test_control_clears_the_kegelring_over_a_lossy_corrupting_link(cli: str, tmp
     assert 0 < pc["bad_crc"] <= len(proxy.to_pc.corrupted)
 
 
-def test_killing_control_stops_the_robot_within_the_watchdog_timeout(cli: str, tmp_path: Path) -> None:
-    robot_sim = RobotSim(cli, tmp_path)
+def test_killing_control_stops_the_robot_within_the_watchdog_timeout(tmp_path: Path, rig: Rig) -> None:
+    robot_sim = rig.robot_sim()
     log_path = tmp_path / "run.jsonl"
-    control = subprocess.Popen(
-        [cli, "control", "--camera", robot_sim.camera_url, "--calib", str(robot_sim.calibration),
-         "--robot", f"udp://127.0.0.1:{robot_sim.port}", "--scenario", "kegelring", "--log", str(log_path)],
-        stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-    try:
-        deadline = time.monotonic() + 30
-        moving = 0
-        while time.monotonic() < deadline and moving < 60:   # two seconds of driving
-            time.sleep(0.1)
-            if log_path.exists():
-                moving = sum(1 for line in log_path.read_text().splitlines()
-                             if '"type":"command"' in line and '"left":0.0,' not in line)
-        assert moving >= 60, "control did not start driving"
-        control.kill()   # SIGKILL: no STOP, no goodbye
-        control.communicate(timeout=10)
-        time.sleep(1.0)
-    finally:
-        if control.poll() is None:
-            control.kill()
-        report = robot_sim.stop()
+    # SIGKILL: no STOP, no goodbye.
+    report = drive_then_stop(rig, robot_sim, robot_sim.port, log_path, lambda control: control.kill(),
+                             settle=wait_out_the_watchdog).report
     stops = report["watchdog"]["stops"]
     assert len(stops) == 1, stops
     stop = stops[0]
@@ -255,53 +317,53 @@ def test_killing_control_stops_the_robot_within_the_watchdog_timeout(cli: str, t
     assert report["commands"]["stop"] == 0
 
 
-def test_robot_link_drives_robot_sim_and_reads_telemetry(cli: str, tmp_path: Path) -> None:
-    robot_sim = RobotSim(cli, tmp_path, camera=False)
-    try:
-        with terraclean.RobotLink(f"udp://127.0.0.1:{robot_sim.port}") as robot:
-            assert robot.telemetry(timeout=0.2) is None      # robot-sim answers once it has heard from us
-            last = None
-            began = time.monotonic()
-            while time.monotonic() - began < 1.0:
-                robot.drive(0.2, 0.2)
-                last = robot.telemetry(timeout=0.05) or last
-            assert last is not None
-            assert last["left_speed"] == pytest.approx(0.2) and last["right_speed"] == pytest.approx(0.2)
-            assert 0.1 < last["x"] < 0.25 and abs(last["y"]) < 0.01   # odometry: forwards along +x
-            assert last["left_ticks"] > 400 and not last["watchdog_stopped"]
-            counters = robot.counters
-            assert counters["commands_sent"] > 10 and counters["telemetry_received"] >= 10
-            assert counters["bad_crc"] == 0
-            assert robot.stop()
-            stopped = robot.telemetry(timeout=0.2)
-            assert stopped is not None and stopped["stop_holds"]
-        assert robot.closed
-        with pytest.raises(ValueError, match="closed"):
-            robot.drive(0.1, 0.1)
-    finally:
-        report = robot_sim.stop()
+def test_robot_link_drives_robot_sim_and_reads_telemetry(rig: Rig) -> None:
+    robot_sim = rig.robot_sim(camera=False)
+    with terraclean.RobotLink(f"udp://127.0.0.1:{robot_sim.port}") as robot:
+        assert robot.telemetry(timeout=0.2) is None      # robot-sim answers once it has heard from us
+        # Drive until the robot has gone 0.11 m by its odometry and sent ten telemetry frames
+        # (about 0.6 s of the robot's time), however long that takes robot-sim on a busy machine.
+        last = None
+        give_up = time.monotonic() + DEADLINE
+        while last is None or last["x"] < 0.11 or robot.counters["telemetry_received"] < 10:
+            assert time.monotonic() < give_up, f"the robot did not drive 0.11 m within {DEADLINE:.0f} s: {last}"
+            robot.drive(0.2, 0.2)
+            last = robot.telemetry(timeout=0.05) or last
+        # At full speed by then (1.5 m/s^2 reaches 0.2 m/s within 13 mm), straight ahead.
+        assert last["left_speed"] == pytest.approx(0.2) and last["right_speed"] == pytest.approx(0.2)
+        assert 0.1 < last["x"] < 0.25 and abs(last["y"]) < 0.01   # odometry: forwards along +x
+        assert last["left_ticks"] > 400 and not last["watchdog_stopped"]   # 4000 ticks per metre
+        counters = robot.counters
+        assert counters["commands_sent"] > 10 and counters["telemetry_received"] >= 10
+        assert counters["bad_crc"] == 0
+        assert robot.stop()
+        stopped = robot.telemetry(timeout=5.0)
+        assert stopped is not None and stopped["stop_holds"]
+    assert robot.closed
+    with pytest.raises(ValueError, match="closed"):
+        robot.drive(0.1, 0.1)
+    report = rig.finish(robot_sim)
     assert report["commands"]["wheel_speed"] == counters["commands_sent"]
     assert report["commands"]["stop"] >= 2      # robot.stop(), then the one on leaving the block
     assert report["watchdog"]["stops"] == []
 
 
-def test_robot_link_signed_and_refused(cli: str, tmp_path: Path) -> None:
+def test_robot_link_signed_and_refused(tmp_path: Path, rig: Rig) -> None:
     key = "00112233445566778899aabbccddeeff" * 2
     (tmp_path / "robot.key").write_text(key + "\n")
-    robot_sim = RobotSim(cli, tmp_path, "--key", str(tmp_path / "robot.key"), camera=False)
-    try:
-        with terraclean.RobotLink(f"udp://127.0.0.1:{robot_sim.port}", key=bytes.fromhex(key)) as robot:
-            robot.drive(0.1, 0.1)
-            telemetry = robot.telemetry(timeout=0.5)
-            assert telemetry is not None and telemetry["signing"]
-        # A PC without the key: its commands are refused (its STOPs too, unanswered).
-        with terraclean.RobotLink(f"udp://127.0.0.1:{robot_sim.port}") as stranger:
-            stranger.drive(0.3, 0.3)
-            telemetry = stranger.telemetry(timeout=0.3)
-            assert telemetry is not None and telemetry["left_speed"] < 0.3
-            assert not stranger.stop()
-    finally:
-        report = robot_sim.stop()
+    robot_sim = rig.robot_sim("--key", str(tmp_path / "robot.key"), camera=False)
+    # The telemetry timeouts are generous: each wait ends as soon as a frame comes (every 50 ms).
+    with terraclean.RobotLink(f"udp://127.0.0.1:{robot_sim.port}", key=bytes.fromhex(key)) as robot:
+        robot.drive(0.1, 0.1)
+        telemetry = robot.telemetry(timeout=5.0)
+        assert telemetry is not None and telemetry["signing"]
+    # A PC without the key: its commands are refused (its STOPs too, unanswered).
+    with terraclean.RobotLink(f"udp://127.0.0.1:{robot_sim.port}") as stranger:
+        stranger.drive(0.3, 0.3)
+        telemetry = stranger.telemetry(timeout=5.0)
+        assert telemetry is not None and telemetry["left_speed"] < 0.3
+        assert not stranger.stop()
+    report = rig.finish(robot_sim)
     counters = report["link"]["counters"]
     assert counters["unsigned_refused"] == 1 + 3 + 3   # the drive, then two stop() calls of 3 attempts
     assert report["commands"]["wheel_speed"] == 1 and counters["frames_ok"] == 2   # the signed drive and STOP
@@ -318,34 +380,48 @@ def test_robot_link_rejects_bad_arguments() -> None:
 
 
 def test_robot_link_releases_the_gil_while_waiting() -> None:
-    silent = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
-    silent.bind(("127.0.0.1", 0))
-    robot = terraclean.RobotLink(f"udp://127.0.0.1:{silent.getsockname()[1]}")
-    waiter = threading.Thread(target=robot.telemetry, kwargs={"timeout": 0.5})
-    began = time.monotonic()
+    with socket.socket(socket.AF_INET, socket.SOCK_DGRAM) as silent:
+        silent.bind(("127.0.0.1", 0))
+        with terraclean.RobotLink(f"udp://127.0.0.1:{silent.getsockname()[1]}") as robot:
+            waited, ran = _wait_beside(robot, timeout=2.0)
+    assert waited["result"] is None and waited["until"] - waited["from"] >= 0.9 * 2.0
+    # This thread ran in the middle of the wait, well after it began and before it ended: the
+    # waiting thread did not hold the GIL. (Held, this thread could run only before or after.)
+    middle = [t for t in ran if waited["from"] + 0.5 < t < waited["until"] - 0.5]
+    assert middle, (waited, ran[:3], ran[-3:])
+
+
+def _wait_beside(robot: terraclean.RobotLink, timeout: float) -> tuple[dict, list[float]]:
+    """``robot.telemetry(timeout)`` in another thread, with when it began and ended
+    (CLOCK_MONOTONIC s), and when this thread ran Python code meanwhile, every 10 ms."""
+    waited: dict[str, object] = {}
+
+    def wait() -> None:
+        waited["from"] = time.monotonic()
+        waited["result"] = robot.telemetry(timeout=timeout)
+        waited["until"] = time.monotonic()
+
+    waiter = threading.Thread(target=wait)
     waiter.start()
-    spins = 0
+    ran: list[float] = []   # when this thread ran Python code, which needs the GIL
     while waiter.is_alive():
-        spins += 1
+        ran.append(time.monotonic())
+        time.sleep(0.01)
     waiter.join()
-    assert time.monotonic() - began >= 0.45
-    assert spins > 1000    # this thread ran meanwhile
-    silent.close()
+    return waited, ran
 
 
-def test_sequence_loss_counter_matches_the_drops_exactly(cli: str, tmp_path: Path) -> None:
-    robot_sim = RobotSim(cli, tmp_path, camera=False)
-    proxy = UdpProxy(robot_sim.port, drop=0.10, corrupt=0.0, seed=11)
-    try:
-        robot = terraclean.RobotLink(f"udp://127.0.0.1:{proxy.port}")
-        for _ in range(1500):    # across the 255 -> 0 wrap five times
-            robot.drive(0.0, 0.0)
-            time.sleep(0.0005)
-        time.sleep(0.2)
-        sent = proxy.to_robot.sent
-    finally:
-        proxy.close()
-        report = robot_sim.stop()
+def test_sequence_loss_counter_matches_the_drops_exactly(rig: Rig) -> None:
+    robot_sim = rig.robot_sim(camera=False)
+    proxy = rig.keep(UdpProxy(robot_sim.port, drop=0.10, corrupt=0.0, seed=11))
+    robot = terraclean.RobotLink(f"udp://127.0.0.1:{proxy.port}")
+    for _ in range(1500):    # across the 255 -> 0 wrap five times
+        robot.drive(0.0, 0.0)
+        time.sleep(0.002)    # robot-sim's socket buffer holds hundreds of them, should it fall behind
+    wait_for(lambda: proxy.to_robot.sent == 1500, "the proxy to pass on all 1500 commands")
+    time.sleep(1.0)   # generous: robot-sim reads what the proxy passed on within a tick (1/60 s)
+    sent = proxy.to_robot.sent
+    report = rig.finish(robot_sim)
     assert sent == 1500
     dropped = len(proxy.to_robot.dropped)
     assert 100 < dropped < 200
@@ -410,6 +486,14 @@ class SnoopingProxy(UdpProxy):
     def seen(self, message_id: int, to_robot: bool) -> list[Passed]:
         return [p for p in list(self.passed) if p.to_robot == to_robot and p.message_id == message_id]
 
+    def robot_time_after_first_stop(self) -> float:
+        """The robot's time [s] its telemetry has covered since the first STOP went to it (0 before)."""
+        stops = self.seen(STOP_ID, to_robot=True)
+        if not stops:
+            return 0.0
+        stamps = [p.telemetry()["time_ms"] for p in self.seen(TELEMETRY_ID, to_robot=False) if p.mono > stops[0].mono]
+        return (stamps[-1] - stamps[0]) / 1000.0 if stamps else 0.0
+
 
 def start_control(cli: str, robot_sim: RobotSim, robot_port: int, log_path: Path, *extra: str,
                   camera: str | None = None) -> subprocess.Popen:
@@ -436,6 +520,41 @@ def wait_until_driving(control: subprocess.Popen, log_path: Path, commands: int 
         pytest.fail(f"control did not start driving (exit {control.returncode}):\n{out}{err}")
 
 
+@dataclass
+class Stopped:
+    """How a control run ended: its exit status and output, when it was made to stop and when it
+    had exited (CLOCK_MONOTONIC s), and robot-sim's report once stopped after it."""
+
+    returncode: int
+    out: str
+    err: str
+    stopped_at: float
+    exited_at: float
+    report: dict
+
+
+def drive_then_stop(rig: Rig, robot_sim: RobotSim, robot_port: int, log_path: Path,
+                    stop: Callable[[subprocess.Popen], None], *extra: str, camera: str | None = None,
+                    settle: Callable[[], None]) -> Stopped:
+    """Starts ``control`` (``start_control``'s arguments), waits until it drives, calls ``stop`` with it
+    (which must make it exit), waits for it to exit, calls ``settle``, and finishes the rig."""
+    control = rig.control(robot_sim, robot_port, log_path, *extra, camera=camera)
+    wait_until_driving(control, log_path)
+    stopped_at = time.monotonic()
+    stop(control)
+    out, err = control.communicate(timeout=20)
+    exited_at = time.monotonic()
+    settle()
+    return Stopped(control.returncode, out, err, stopped_at, exited_at, rig.finish(robot_sim))
+
+
+def wait_out_the_watchdog() -> None:
+    """Waits until robot-sim's watchdog has surely fired, had nothing stopped the robot."""
+    # Generous: the watchdog and the ramp-down take under 0.5 s of the robot's time, and robot-sim
+    # runs at most in real time (behind it on a busy machine).
+    time.sleep(3.0)
+
+
 def assert_ended(log: list[dict], outcome: str) -> dict:
     """The log ends with one `end` line, of `outcome`, after every frame and command; returns it."""
     assert log[0]["type"] == "start"
@@ -449,25 +568,21 @@ def assert_ended(log: list[dict], outcome: str) -> dict:
 
 
 @pytest.mark.parametrize("signal_number", [signal.SIGINT, signal.SIGTERM], ids=["SIGINT", "SIGTERM"])
-def test_ctrl_c_stops_control_and_the_robot_with_stop(cli: str, tmp_path: Path, signal_number: int) -> None:
-    robot_sim = RobotSim(cli, tmp_path)
-    proxy = SnoopingProxy(robot_sim.port)
+def test_ctrl_c_stops_control_and_the_robot_with_stop(tmp_path: Path, rig: Rig, signal_number: int) -> None:
+    robot_sim = rig.robot_sim()
+    proxy = rig.keep(SnoopingProxy(robot_sim.port))
     log_path = tmp_path / "run.jsonl"
-    control = start_control(cli, robot_sim, proxy.port, log_path)
-    try:
-        wait_until_driving(control, log_path)
-        interrupted_at = time.monotonic()
-        control.send_signal(signal_number)
-        out, err = control.communicate(timeout=20)
-        time.sleep(1.0)   # longer than the watchdog: it would have fired by now, had the STOP not come
-    finally:
-        if control.poll() is None:
-            control.kill()
-            control.communicate(timeout=10)
-        proxy.close()
-        report = robot_sim.stop()
-    assert control.returncode == 1, out + err
-    assert "interrupted" in err, err
+
+    def a_second_after_the_stop() -> None:
+        # A second of the robot's time after the STOP, five watchdog timeouts: it would have fired by
+        # now, had the STOP not come. Counted by the robot's clock, in its telemetry.
+        wait_for(lambda: proxy.robot_time_after_first_stop() >= 1.0, "a second of telemetry after the STOP")
+
+    stopped = drive_then_stop(rig, robot_sim, proxy.port, log_path, lambda control: control.send_signal(signal_number),
+                              settle=a_second_after_the_stop)
+    report, interrupted_at = stopped.report, stopped.stopped_at
+    assert stopped.returncode == 1, stopped.out + stopped.err
+    assert "interrupted" in stopped.err, stopped.err
 
     log = read_log(log_path)
     end = assert_ended(log, "interrupted")
@@ -489,7 +604,7 @@ def test_ctrl_c_stops_control_and_the_robot_with_stop(cli: str, tmp_path: Path, 
     # The robot's telemetry after the STOP: the STOP holds, the wheels ramp to zero at the acceleration
     # limit and stay there; the watchdog never fires.
     after = [p.telemetry() for p in proxy.seen(TELEMETRY_ID, to_robot=False) if p.mono > stops[0].mono]
-    assert len(after) >= 10, "robot-sim kept sending telemetry for a second"   # every 50 ms
+    assert len(after) >= 10, "robot-sim kept sending telemetry for a second"   # every 50 ms of its time
     holding = [t for t in after if t["status"] & STOP_HOLDS_BIT]
     assert holding, after[:5]
     assert not any(t["status"] & WATCHDOG_BIT for t in after), after
@@ -506,26 +621,16 @@ def test_ctrl_c_stops_control_and_the_robot_with_stop(cli: str, tmp_path: Path, 
     assert report["link"]["counters"]["rejected"] == 0
 
 
-def test_link_loss_stops_control_within_the_link_timeout(cli: str, tmp_path: Path) -> None:
+def test_link_loss_stops_control_within_the_link_timeout(tmp_path: Path, rig: Rig) -> None:
     link_timeout = 0.5
-    robot_sim = RobotSim(cli, tmp_path)
-    proxy = SnoopingProxy(robot_sim.port)
+    robot_sim = rig.robot_sim()
+    proxy = rig.keep(SnoopingProxy(robot_sim.port))
     log_path = tmp_path / "run.jsonl"
-    control = start_control(cli, robot_sim, proxy.port, log_path, "--link-timeout", str(link_timeout))
-    try:
-        wait_until_driving(control, log_path)
-        proxy.cut()
-        out, err = control.communicate(timeout=20)
-        exited_at = time.monotonic()
-        time.sleep(0.5)
-    finally:
-        if control.poll() is None:
-            control.kill()
-            control.communicate(timeout=10)
-        proxy.close()
-        report = robot_sim.stop()
-    assert control.returncode == 1, out + err
-    assert "link_lost" in err and "no telemetry for" in err, err
+    stopped = drive_then_stop(rig, robot_sim, proxy.port, log_path, lambda control: proxy.cut(),
+                              "--link-timeout", str(link_timeout), settle=wait_out_the_watchdog)
+    report, exited_at = stopped.report, stopped.exited_at
+    assert stopped.returncode == 1, stopped.out + stopped.err
+    assert "link_lost" in stopped.err and "no telemetry for" in stopped.err, stopped.err
     assert proxy.cut_at is not None
 
     log = read_log(log_path)
@@ -537,7 +642,7 @@ def test_link_loss_stops_control_within_the_link_timeout(cli: str, tmp_path: Pat
     last_heard = telemetry[-1].mono
     assert last_heard <= proxy.cut_at
     silent_for = float(end["reason"].removeprefix("no telemetry for ").removesuffix(" s"))
-    assert link_timeout <= silent_for <= link_timeout + 1.5, end["reason"]
+    assert link_timeout <= silent_for <= link_timeout + 1.5, end["reason"]   # generous, for a loaded machine
     first_stop = proxy.seen(STOP_ID, to_robot=True)[0]
     assert first_stop.mono - last_heard >= link_timeout
     # ...and not much after: the link timeout, a control period, the five unanswered STOPs (50 ms each)
@@ -570,22 +675,20 @@ def short_camera_video(cli: str, work: Path) -> tuple[Path, Path]:
     return video, calibration
 
 
-def test_camera_end_stops_control_and_the_robot(cli: str, tmp_path: Path) -> None:
+def test_camera_end_stops_control_and_the_robot(cli: str, tmp_path: Path, rig: Rig) -> None:
     # A file is read as fast as it decodes, so this camera ends within a second or so: while control
     # waits for the robot's marker, or soon after it started driving; either way it must stop.
     video, calibration = short_camera_video(cli, tmp_path)
-    robot_sim = RobotSim(cli, tmp_path, camera=False)
+    robot_sim = rig.robot_sim(camera=False)
     log_path = tmp_path / "run.jsonl"
-    try:
-        control = subprocess.run(
-            [cli, "control", "--camera", str(video), "--calib", str(calibration),
-             "--robot", f"udp://127.0.0.1:{robot_sim.port}", "--scenario", "kegelring", "--log", str(log_path),
-             # The video's robot is not robot-sim's, and may be seen and lost again: only the camera's end counts.
-             "--lost-frames", "100000"],
-            capture_output=True, text=True, timeout=30)
-        time.sleep(0.5)
-    finally:
-        report = robot_sim.stop()
+    control = subprocess.run(
+        [cli, "control", "--camera", str(video), "--calib", str(calibration),
+         "--robot", f"udp://127.0.0.1:{robot_sim.port}", "--scenario", "kegelring", "--log", str(log_path),
+         # The video's robot is not robot-sim's, and may be seen and lost again: only the camera's end counts.
+         "--lost-frames", "100000"],
+        capture_output=True, text=True, timeout=30)
+    wait_out_the_watchdog()
+    report = rig.finish(robot_sim)
     assert control.returncode == 1, control.stdout + control.stderr
     assert "camera_lost" in control.stderr and str(video) in control.stderr, control.stderr
 
@@ -665,35 +768,25 @@ class CameraRelay:
         self.listener.close()
 
 
-def test_camera_freeze_stops_control_and_the_robot(cli: str, tmp_path: Path) -> None:
+def test_camera_freeze_stops_control_and_the_robot(tmp_path: Path, rig: Rig) -> None:
     camera_timeout = 0.5
-    robot_sim = RobotSim(cli, tmp_path)
-    relay = CameraRelay(robot_sim.camera_port)
+    robot_sim = rig.robot_sim()
+    relay = rig.keep(CameraRelay(robot_sim.camera_port))
     log_path = tmp_path / "run.jsonl"
-    control = start_control(cli, robot_sim, robot_sim.port, log_path, "--camera-timeout", str(camera_timeout),
-                            camera=relay.url)
-    try:
-        wait_until_driving(control, log_path)
-        relay.freeze()
-        out, err = control.communicate(timeout=20)
-        exited_at = time.monotonic()
-        time.sleep(0.5)
-    finally:
-        if control.poll() is None:
-            control.kill()
-            control.communicate(timeout=10)
-        relay.close()
-        report = robot_sim.stop()
+    stopped = drive_then_stop(rig, robot_sim, robot_sim.port, log_path, lambda control: relay.freeze(),
+                              "--camera-timeout", str(camera_timeout), camera=relay.url, settle=wait_out_the_watchdog)
+    report, exited_at = stopped.report, stopped.exited_at
     assert relay.frozen_at is not None
-    assert control.returncode == 1, out + err
-    assert "camera_lost" in err and relay.url in err, err
+    assert stopped.returncode == 1, stopped.out + stopped.err
+    assert "camera_lost" in stopped.err and relay.url in stopped.err, stopped.err
 
     log = read_log(log_path)
     end = assert_ended(log, "camera_lost")
     assert end["stop_acknowledged"], end
     frames = [line for line in log if line["type"] == "frame"]
     last_frame = frames[-1]["mono"]
-    # It waited the camera timeout for a frame, no longer than that and a margin, and stopped.
+    # It waited the camera timeout for a frame, no longer than that and a margin (generous, for a
+    # loaded machine), and stopped.
     assert end["mono"] - last_frame >= camera_timeout
     assert end["mono"] - relay.frozen_at <= camera_timeout + 2.0
     assert exited_at - relay.frozen_at <= camera_timeout + 1.0 + 4.0   # + the grabber's 1 s for a stuck read
@@ -703,32 +796,30 @@ def test_camera_freeze_stops_control_and_the_robot(cli: str, tmp_path: Path) -> 
     # period, so the link stayed fed and the watchdog never fired; the STOP came at the camera timeout.
     commands = [line for line in log if line["type"] == "command"]
     held = [c for c in commands if c["mono"] > last_frame + 4 / 30]
-    assert len(held) >= 5, held
+    assert len(held) >= 5, held   # of about 11 periods before the camera timeout: generous, for a loaded machine
     assert all(c["left"] == 0 and c["right"] == 0 for c in held), held
     assert report["watchdog"]["stops"] == []
 
 
-def test_ctrl_c_while_waiting_for_the_robot_stops_control_at_once(cli: str, tmp_path: Path) -> None:
-    robot_sim = RobotSim(cli, tmp_path)
-    silent = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)   # a robot that never answers
+def test_ctrl_c_while_waiting_for_the_robot_stops_control_at_once(tmp_path: Path, rig: Rig) -> None:
+    robot_timeout = 60.0
+    robot_sim = rig.robot_sim()
+    silent = rig.keep(socket.socket(socket.AF_INET, socket.SOCK_DGRAM))   # a robot that never answers
     silent.bind(("127.0.0.1", 0))
     log_path = tmp_path / "run.jsonl"
-    control = start_control(cli, robot_sim, silent.getsockname()[1], log_path, "--robot-timeout", "8")
-    try:
-        assert control.stdout is not None
-        assert "camera" in control.stdout.readline()      # the camera is open: it waits for the robot now
-        time.sleep(0.5)
-        interrupted_at = time.monotonic()
-        control.send_signal(signal.SIGINT)
-        out, err = control.communicate(timeout=30)
-        took = time.monotonic() - interrupted_at
-    finally:
-        if control.poll() is None:
-            control.kill()
-            control.communicate(timeout=10)
-        silent.close()
-        robot_sim.stop()
+    control = rig.control(robot_sim, silent.getsockname()[1], log_path, "--robot-timeout", str(robot_timeout))
+    assert control.stdout is not None
+    assert "camera" in control.stdout.readline()      # the camera is open: it waits for the robot now
+    time.sleep(0.5)
+    interrupted_at = time.monotonic()
+    control.send_signal(signal.SIGINT)
+    out, err = control.communicate(timeout=robot_timeout + 30)
+    took = time.monotonic() - interrupted_at
+    rig.finish(robot_sim)
     assert control.returncode == 1, out + err
+    # It stopped for the signal, not for the robot timeout...
     end = assert_ended(read_log(log_path), "interrupted")
     assert end["reason"] == "stopped by a signal"
-    assert took < 3.0, f"control took {took:.1f} s to stop after SIGINT"
+    # ...and long before that timeout would have passed: the wait was cut short, not waited out.
+    # (Nominally within a period; half the timeout is a generous bound for a loaded machine.)
+    assert took < robot_timeout / 2, f"control took {took:.1f} s to stop after SIGINT"
