@@ -41,28 +41,23 @@ def test_the_file_has_the_umasks_permissions(tmp_path):
     assert stat.S_IMODE((tmp_path / "figure.png").stat().st_mode) == 0o640
 
 
-def test_an_error_while_writing_leaves_the_old_file_and_no_temporary(tmp_path):
+def _disk_full(*arguments) -> None:
+    raise OSError("disk full")
+
+
+@pytest.mark.parametrize("failure", ["while writing", "at the flush", "at the rename"])
+def test_a_failure_leaves_the_old_file_and_no_temporary(tmp_path, monkeypatch, failure):
     target = tmp_path / "m.zip"
     target.write_bytes(b"old")
-    with pytest.raises(RuntimeError, match="interrupted"):
-        with atomic_write(target) as temporary:
-            temporary.write_bytes(b"half")
-            raise RuntimeError("interrupted")
-    assert target.read_bytes() == b"old"
-    assert [p.name for p in tmp_path.iterdir()] == ["m.zip"]
-
-
-def test_a_failed_rename_leaves_the_old_file_and_no_temporary(tmp_path, monkeypatch):
-    target = tmp_path / "m.zip"
-    target.write_bytes(b"old")
-
-    def fail(source, destination):
-        raise OSError("disk full")
-
-    monkeypatch.setattr(_atomic_write.os, "replace", fail)
+    if failure == "at the flush":
+        monkeypatch.setattr(_atomic_write.os, "fsync", _disk_full)
+    if failure == "at the rename":
+        monkeypatch.setattr(_atomic_write.os, "replace", _disk_full)
     with pytest.raises(OSError, match="disk full"):
         with atomic_write(target) as temporary:
             temporary.write_bytes(b"new")
+            if failure == "while writing":
+                _disk_full()
     assert target.read_bytes() == b"old"
     assert [p.name for p in tmp_path.iterdir()] == ["m.zip"]
 
