@@ -12,6 +12,7 @@ import pytest
 from gymnasium.utils.env_checker import check_env
 
 import terraclean  # noqa: F401  (registers the envs)
+from terraclean import _core
 
 ENV_ID = "terraclean/TerritoryCleaning-v0"
 MACRO_ID = "terraclean/TerritoryCleaningMacro-v0"
@@ -83,7 +84,7 @@ def test_driving_into_a_can_is_rewarded():
     scenario = terraclean.Scenario.from_dict({
         "format": "terraclean-scenario", "version": 1,
         "territory": {"circle": {"center": [0, 0], "radius": 0.5}},
-        "robot": {"pose": [0.1, 0.0, 0.0], "maneuver_radius": 0.11},
+        "robot": {"pose": [0.1, 0.0, 0.0], "maneuver_radius": _core.DEFAULT_MANEUVER_RADIUS},
         "objects": [{"id": "can", "position": [0.32, 0.0], "radius": 0.035}],
     })
     env = gymnasium.make(ENV_ID, scenario=scenario, **NO_JITTER)
@@ -258,10 +259,14 @@ def test_bad_macro_actions_are_named(action, message):
 
 
 def test_macro_accepts_numpy_integers():
-    env = gymnasium.make(MACRO_ID)
-    env.reset(seed=0)
+    with_numpy, with_int = gymnasium.make(MACRO_ID), gymnasium.make(MACRO_ID)
+    with_numpy.reset(seed=0)
+    with_int.reset(seed=0)
     for action in (np.int64(0), np.int32(1), np.array(2)):
-        env.step(action)
+        observation, *outcome, info = with_numpy.step(action)
+        expected_observation, *expected_outcome, expected_info = with_int.step(int(action))
+        np.testing.assert_array_equal(observation, expected_observation)  # the same macro action as the int
+        assert outcome == expected_outcome and info == expected_info
 
 
 # Episodes --------------------------------------------------------------------
