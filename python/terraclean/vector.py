@@ -45,6 +45,9 @@ _PYTHON_ONLY = ("observation", "render_mode")
 _RESET_INFO = ("removed", "sim_time", "path_length")
 # Wall-clock times of a macro step: kept out of info (which is the same for the same seeds and actions).
 _TIMING = ("planning_seconds", "physics_seconds")
+# The info keys' mask names, made once.
+_MASK_NAMES = {key: f"_{key}" for key in _RESET_INFO + ("pushes_attempted", "pushes_succeeded", "contact_pushes",
+                                                         "macro_failure", "truncation")}
 # The largest episode seed + 1, as TerritoryCleaningEnv draws them.
 _SEED_BOUND = 2**63 - 1
 
@@ -285,7 +288,9 @@ class TerritoryCleaningVectorEnv(gymnasium.vector.VectorEnv):
             stepped[resetting] = False
             info = self._vector_info(info, self._everyone, stepped)
         else:  # the common case, made fast: every env has every key
-            info = {k: v for key, values in info.items() for k, v in ((key, values), (f"_{key}", self._everyone.copy()))}
+            everyone = self._everyone
+            info = {name: (values if name is key else everyone.copy())
+                    for key, values in info.items() for name in (key, _MASK_NAMES.get(key) or f"_{key}")}
         self._autoreset_envs = self._core.autoreset_envs
         self._observations = observations
         return observations, rewards, terminated, truncated, info
