@@ -188,7 +188,7 @@ void bind_env(py::module_& m) {
               result = e.step_macro(index);
             }
             py::dict info = step_info(result);
-            info["macro_failure"] = result.macro_failure;
+            info["macro_failure"] = env::to_string(result.macro_failure);
             info["truncation"] = result.truncation;
             info["pushes_attempted"] = result.pushes_attempted;
             info["pushes_succeeded"] = result.pushes_succeeded;

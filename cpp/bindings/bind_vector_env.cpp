@@ -137,7 +137,7 @@ struct BatchArrays {
   py::array_t<std::int64_t> contact_pushes;
   py::array_t<double> planning_seconds;
   py::array_t<double> physics_seconds;
-  std::vector<std::string> macro_failures;
+  std::vector<env::MacroFailure> macro_failures;
   std::vector<std::string> truncations;
   bool as_images = false;
   env::VectorOutputs outputs;
@@ -199,15 +199,16 @@ struct BatchArrays {
       info["pushes_succeeded"] = pushes_succeeded;
       info["contact_pushes"] = contact_pushes;
       // Object arrays of str, as gymnasium.vector batches a str info.
-      const auto strings = [](const std::vector<std::string>& values) {
+      const auto strings = [](const auto& values, const auto& name) {
         py::array array(py::dtype("O"), std::vector<py::ssize_t>{static_cast<py::ssize_t>(values.size())});
         for (std::size_t i = 0; i < values.size(); ++i) {
-          array[py::int_(i)] = py::str(values[i]);
+          array[py::int_(i)] = py::str(std::string(name(values[i])));
         }
         return array;
       };
-      info["macro_failure"] = strings(macro_failures);
-      info["truncation"] = strings(truncations);
+      const auto same = [](const std::string& text) -> const std::string& { return text; };
+      info["macro_failure"] = strings(macro_failures, [](env::MacroFailure f) { return env::to_string(f); });
+      info["truncation"] = strings(truncations, same);
       info["planning_seconds"] = planning_seconds;
       info["physics_seconds"] = physics_seconds;
     }

@@ -2,6 +2,7 @@ add_library(terraclean_env
   src/env.cpp
   src/env_image.cpp
   src/macro.cpp
+  src/macro_failure.cpp
   src/primitive_controller.cpp
   src/task_pool.cpp
   src/vector_env.cpp)

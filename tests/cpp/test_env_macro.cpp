@@ -46,7 +46,7 @@ TEST(EnvMacro, PrimitiveActionsClearKegelringForEverySeed) {
       ASSERT_TRUE(action) << "seed " << seed << " step " << steps;
       ASSERT_EQ(env.action_mask()[*action], 1) << "the primitive action is masked out";
       result = env.step_macro(*action);
-      EXPECT_EQ(result.macro_failure, "") << "seed " << seed << " step " << steps;
+      EXPECT_EQ(result.macro_failure, MacroFailure::none) << "seed " << seed << " step " << steps;
       ++steps;
     }
     EXPECT_TRUE(result.terminated) << "seed " << seed << " removed " << result.removed;
@@ -69,7 +69,7 @@ StepResult run_variant(Env& env, const planning::PlannerConfig& search, std::vec
     }
     actions.push_back(*action);
     result = env.step_macro(*action);
-    EXPECT_EQ(result.macro_failure, "") << "action " << *action;
+    EXPECT_EQ(result.macro_failure, MacroFailure::none) << "action " << *action;
   }
   return result;
 }
@@ -121,13 +121,13 @@ TEST(EnvMacro, EveryUnmaskedActionPushesAndEveryMaskedOneFailsItsConditions) {
     const StepResult result = env.step_macro(action);
     if (mask[action]) {
       ++allowed;
-      EXPECT_NE(result.macro_failure, "no_clear_corridor") << action;
-      EXPECT_NE(result.macro_failure, "start_outside") << action;
-      EXPECT_NE(result.macro_failure, "start_blocked") << action;
-      EXPECT_NE(result.macro_failure, "no_path") << action;
+      EXPECT_NE(result.macro_failure, MacroFailure::no_clear_corridor) << action;
+      EXPECT_NE(result.macro_failure, MacroFailure::start_outside) << action;
+      EXPECT_NE(result.macro_failure, MacroFailure::start_blocked) << action;
+      EXPECT_NE(result.macro_failure, MacroFailure::no_path) << action;
       EXPECT_GT(result.physics_steps, 6u) << action;
     } else {
-      EXPECT_TRUE(std::set<std::string>({"no_clear_corridor", "start_outside", "start_blocked", "no_path"})
+      EXPECT_TRUE(std::set<MacroFailure>({MacroFailure::no_clear_corridor, MacroFailure::start_outside, MacroFailure::start_blocked, MacroFailure::no_path})
                       .contains(result.macro_failure))
           << action << ": " << result.macro_failure;
       EXPECT_EQ(result.physics_steps, 6u) << "a failed macro waits one control period";
@@ -165,8 +165,8 @@ TEST(EnvMacro, ThePrimitiveMacroEpisodeIsTheExecutivesRun) {
       const auto action = env.primitive_action();
       ASSERT_TRUE(action) << "seed " << seed << ": the model has a push until the episode ends";
       result = env.step_macro(*action);
-      EXPECT_TRUE(result.macro_failure.empty() || result.macro_failure == "objects_moved" ||
-                  result.macro_failure == "push_failed" || result.macro_failure == "approach_timeout")
+      EXPECT_TRUE(result.macro_failure == MacroFailure::none || result.macro_failure == MacroFailure::objects_moved ||
+                  result.macro_failure == MacroFailure::push_failed || result.macro_failure == MacroFailure::approach_timeout)
           << "seed " << seed << ": " << result.macro_failure;
     }
     const bool run_cleared = run.outcome == behavior::RunOutcome::cleared;
@@ -183,8 +183,8 @@ TEST(EnvMacro, ThePrimitiveMacroEpisodeIsTheExecutivesRun) {
 }
 
 TEST(EnvMacro, MaskedActionsNeverFailForAPlanningReason) {
-  const std::set<std::string> planning_failures{"object_absent", "no_clear_corridor", "start_outside",
-                                                "start_blocked", "no_path"};
+  const std::set<MacroFailure> planning_failures{MacroFailure::object_absent, MacroFailure::no_clear_corridor, MacroFailure::start_outside,
+                                                MacroFailure::start_blocked, MacroFailure::no_path};
   std::size_t steps = 0;
   for (std::uint64_t seed = 0; seed < 12; ++seed) {
     Env env({{random_kegelring(seed)}, std::nullopt}, macro_config());
@@ -213,17 +213,17 @@ TEST(EnvMacro, AbsentObjectsAreMaskedAndReported) {
   Env env(kegelring(), macro_config());
   env.reset(0);
   const StepResult result = env.step_macro(15 * 8);  // slot 15: Kegelring has 8 cans
-  EXPECT_EQ(result.macro_failure, "object_absent");
+  EXPECT_EQ(result.macro_failure, MacroFailure::object_absent);
   EXPECT_NEAR(result.sim_time, 0.1, 1e-6);  // six physics steps of 1/60 s
   EXPECT_LT(result.reward, 0.0);  // the time cost
   // Once a can is out, its slot is masked.
   const std::size_t action = *env.primitive_action();
-  ASSERT_EQ(env.step_macro(action).macro_failure, "");
+  ASSERT_EQ(env.step_macro(action).macro_failure, MacroFailure::none);
   const auto mask = env.action_mask();
   const std::size_t slot = action / 8;
   EXPECT_TRUE(std::all_of(mask.begin() + static_cast<long>(slot * 8), mask.begin() + static_cast<long>(slot * 8 + 8),
                           [](std::uint8_t flag) { return flag == 0; }));
-  EXPECT_EQ(env.step_macro(action).macro_failure, "object_absent");
+  EXPECT_EQ(env.step_macro(action).macro_failure, MacroFailure::object_absent);
 }
 
 TEST(EnvMacro, SameSeedAndActionsGiveTheSameObservations) {

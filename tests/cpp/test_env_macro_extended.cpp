@@ -59,8 +59,8 @@ scenario::Scenario ring(std::uint64_t seed, int cans) {
   return scenario::generate(options);
 }
 
-const std::set<std::string> kPlanningFailures{"no_clear_corridor", "start_outside", "start_blocked", "no_path"};
-const std::set<std::string> kClosedKinds{"object_pushable", "push_exists", "contacts_spent"};
+const std::set<MacroFailure> kPlanningFailures{MacroFailure::no_clear_corridor, MacroFailure::start_outside, MacroFailure::start_blocked, MacroFailure::no_path};
+const std::set<MacroFailure> kClosedKinds{MacroFailure::object_pushable, MacroFailure::push_exists, MacroFailure::contacts_spent};
 
 TEST(EnvMacroExtended, HasKDActionsOfEachKind) {
   Env env(source("kegelring"), extended_config());
@@ -204,8 +204,8 @@ TEST(EnvMacroExtended, ContactPushesOnlyWhereNoOutPushExistsAndWithinTheirBudget
     again.reset(0);
     again.step_macro(*action);
     const StepResult spent = again.step_macro(*action);
-    EXPECT_TRUE(spent.macro_failure == "contacts_spent" || spent.macro_failure == "object_absent" ||
-                spent.macro_failure == "push_exists")
+    EXPECT_TRUE(spent.macro_failure == MacroFailure::contacts_spent || spent.macro_failure == MacroFailure::object_absent ||
+                spent.macro_failure == MacroFailure::push_exists)
         << spent.macro_failure;
   }
 }
@@ -216,7 +216,7 @@ TEST(EnvMacroExtended, MaskedActionsNeverFailForAPlanningReason) {
     Env env({{ring(seed, 10)}, std::nullopt}, extended_config());
     steps += test::random_masked_episode(env, seed, [&](std::size_t action, const StepResult& result) {
       EXPECT_FALSE(kPlanningFailures.contains(result.macro_failure) || kClosedKinds.contains(result.macro_failure) ||
-                   result.macro_failure == "object_absent")
+                   result.macro_failure == MacroFailure::object_absent)
           << "seed " << seed << " action " << action << ": " << result.macro_failure;
     });
   }

@@ -39,7 +39,7 @@ struct Batch {
   std::vector<std::uint64_t> removed;
   std::vector<double> sim_time;
   std::vector<std::uint64_t> physics_steps;
-  std::vector<std::string> failures;
+  std::vector<MacroFailure> failures;
 
   explicit Batch(const VectorEnv& v)
       : observations(v.size() * v.observation_size(), -99.0F),
@@ -49,7 +49,7 @@ struct Batch {
         removed(v.size(), 99),
         sim_time(v.size(), -99.0),
         physics_steps(v.size(), 99),
-        failures(v.size(), "unset") {}
+        failures(v.size(), MacroFailure::not_examined) {}  // what no row holds: "unwritten"
 
   VectorOutputs outputs() {
     return {.observations = observations,
@@ -93,7 +93,7 @@ class Reference {
     EXPECT_EQ(batch.removed[i], 0U) << where;
     EXPECT_EQ(batch.sim_time[i], 0.0) << where;
     EXPECT_EQ(batch.physics_steps[i], 0U) << where;
-    EXPECT_EQ(batch.failures[i], "") << where;
+    EXPECT_EQ(batch.failures[i], MacroFailure::none) << where;
     ended_[i] = false;
   }
 

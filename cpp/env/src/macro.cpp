@@ -66,7 +66,7 @@ void Env::examine_all() {
   Macro::Examined examined;
   examined.version = version_;
   examined.pushes.assign(action_count(), std::nullopt);
-  examined.failures.assign(action_count(), "object_absent");
+  examined.failures.assign(action_count(), MacroFailure::object_absent);
   std::vector<planning::CandidateSet> sets;
   std::vector<std::size_t> actions;
   action_sets(sets, actions);
@@ -78,7 +78,7 @@ void Env::examine_all() {
     // the push it makes.
     auto results = macro_->planner().first_of(world, robot, sets, {.paths = false, .stop_at_first = false});
     for (std::size_t k = 0; k < sets.size(); ++k) {
-      examined.failures[actions[k]] = results[k].push ? "" : std::string(planning::to_string(results[k].failure));
+      examined.failures[actions[k]] = results[k].push ? MacroFailure::none : macro_failure(results[k].failure);
       examined.pushes[actions[k]] = std::move(results[k].push);
     }
   }
@@ -109,7 +109,7 @@ void Env::examine_extended(const planning::World& world, const scenario::Robot& 
       for (std::size_t bin = 0; bin < bins; ++bin) {
         const std::size_t action = macro_->action(slot, 1 + r, bin);
         if (pushable) {
-          examined.failures[action] = "object_pushable";
+          examined.failures[action] = MacroFailure::object_pushable;
           continue;
         }
         sets.push_back({slot, macro_->relocation_sector(bin), planning::CandidateKind::relocate, distances[r] * maneuver});
@@ -120,7 +120,7 @@ void Env::examine_extended(const planning::World& world, const scenario::Robot& 
   if (!sets.empty()) {
     auto results = macro_->planner().first_of(world, robot, sets, {.paths = false, .stop_at_first = false});
     for (std::size_t k = 0; k < sets.size(); ++k) {
-      examined.failures[actions[k]] = results[k].push ? "" : std::string(planning::to_string(results[k].failure));
+      examined.failures[actions[k]] = results[k].push ? MacroFailure::none : macro_failure(results[k].failure);
       examined.pushes[actions[k]] = std::move(results[k].push);
     }
   }
@@ -135,12 +135,12 @@ void Env::examine_extended(const planning::World& world, const scenario::Robot& 
     for (std::size_t bin = 0; bin < bins; ++bin) {
       const std::size_t action = macro_->action(slot, macro_->contact_kind(), bin);
       if (any) {
-        examined.failures[action] = "push_exists";
+        examined.failures[action] = MacroFailure::push_exists;
       } else if (!contact_allowed()) {
-        examined.failures[action] = "contacts_spent";
+        examined.failures[action] = MacroFailure::contacts_spent;
       } else {
         examined.pushes[action] = planning::contact_push(world, robot, slot, minimal + macro_->bin_centre(bin));
-        examined.failures[action] = "";
+        examined.failures[action] = MacroFailure::none;
       }
     }
   }
@@ -223,7 +223,7 @@ StepResult Env::step_macro(std::size_t action) {
   std::optional<planning::Push> push;
   const bool examined = macro_->examined && macro_->examined->version == version_;
   if (slot >= outside_.size() || outside_[slot]) {
-    result.macro_failure = "object_absent";
+    result.macro_failure = MacroFailure::object_absent;
   } else if (examined && !macro_->examined->pushes[action]) {
     result.macro_failure = macro_->examined->failures[action];  // as the mask said
   } else if (contact) {
@@ -242,7 +242,7 @@ StepResult Env::step_macro(std::size_t action) {
     auto results = macro_->planner().first_of(world, robot, std::span<const planning::CandidateSet>(&set, 1),
                                               {.paths = true, .stop_at_first = false, .quickest = extended});
     push = std::move(results[0].push);
-    result.macro_failure = push ? "" : std::string(planning::to_string(results[0].failure));
+    result.macro_failure = push ? MacroFailure::none : macro_failure(results[0].failure);
   }
   result.planning_seconds = seconds_since(planning_began);
 
@@ -262,7 +262,7 @@ StepResult Env::step_macro(std::size_t action) {
     skill.start(*push, view, contact);
     for (;;) {
       if (view.time >= scenario_->time_limit - 1e-9) {
-        result.macro_failure = "time_limit";
+        result.macro_failure = MacroFailure::time_limit;
         break;
       }
       const std::optional<control::WheelSpeeds> wheels = skill.update(view);
@@ -270,7 +270,7 @@ StepResult Env::step_macro(std::size_t action) {
         if (skill.status() == behavior::SkillStatus::succeeded) {
           ++pushes_succeeded_;
         } else {
-          result.macro_failure = std::string(behavior::to_string(skill.status()));
+          result.macro_failure = macro_failure(skill.status());
         }
         break;
       }

@@ -95,7 +95,7 @@ class Env::Macro {
   struct Examined {
     std::uint64_t version = 0;
     std::vector<std::optional<planning::Push>> pushes;  ///< Per action; nullopt where it would fail.
-    std::vector<std::string> failures;                  ///< Per action: why not ("" where it pushes).
+    std::vector<MacroFailure> failures;                 ///< Per action: why not (none where it pushes).
   };
   std::optional<Examined> examined;
 

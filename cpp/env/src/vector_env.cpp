@@ -182,7 +182,7 @@ void VectorEnv::reset_one(std::size_t i, std::uint64_t seed, const VectorOutputs
   put(out.physics_steps, i, std::uint64_t{0});
   put(out.planning_seconds, i, 0.0);
   put(out.physics_seconds, i, 0.0);
-  put(out.macro_failures, i, std::string());
+  put(out.macro_failures, i, MacroFailure::none);
   put(out.truncations, i, std::string());
   put(out.path_length, i, 0.0);
   put(out.pushes_attempted, i, std::uint64_t{0});

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "terraclean/behavior/executive.hpp"
+#include "terraclean/env/macro_failure.hpp"
 #include "terraclean/scenario/generator.hpp"
 #include "terraclean/scenario/rng.hpp"
 #include "terraclean/scenario/scenario.hpp"
@@ -100,15 +101,10 @@ struct StepResult {
   std::string truncation;
   std::size_t removed = 0;   ///< Objects outside the territory now.
   double sim_time = 0.0;     ///< [s].
-  /// Macro mode: why the macro failed ("" when it succeeded): a condition
-  /// that does not hold ("object_absent", "no_clear_corridor",
-  /// "start_outside", "start_blocked", "no_path"), why an extended action is
-  /// not open ("object_pushable": a relocation of an object that an out
-  /// push can take; "push_exists": a contact push where an out or group
-  /// push exists; "contacts_spent": no contact push left this episode), or how
-  /// the skill failed ("objects_moved", "approach_timeout", "push_failed",
-  /// "time_limit").
-  std::string macro_failure;
+  /// Macro mode: why the macro failed (none when it pushed): a condition
+  /// that does not hold, why an extended action is not open, or how the
+  /// skill failed.
+  MacroFailure macro_failure = MacroFailure::none;
   double planning_seconds = 0.0;  ///< Macro mode: wall-clock time spent planning this step [s].
   double physics_seconds = 0.0;   ///< Macro mode: time spent in control and physics this step [s, wall clock].
   std::size_t physics_steps = 0;  ///< Simulator steps taken this step.

@@ -39,7 +39,7 @@ struct VectorOutputs {
   std::span<std::uint64_t> physics_steps{};  ///< N: simulator steps taken.
   std::span<double> planning_seconds{};      ///< N, macro mode [s, wall clock].
   std::span<double> physics_seconds{};       ///< N, macro mode [s, wall clock].
-  std::span<std::string> macro_failures{};   ///< N, macro mode: StepResult::macro_failure.
+  std::span<MacroFailure> macro_failures{};  ///< N, macro mode: StepResult::macro_failure.
   std::span<std::string> truncations{};      ///< N, macro mode: StepResult::truncation.
   std::span<double> path_length{};           ///< N: StepResult::path_length [m].
   std::span<std::uint64_t> pushes_attempted{};  ///< N, macro mode: StepResult::pushes_attempted.
