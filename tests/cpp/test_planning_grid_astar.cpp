@@ -248,6 +248,26 @@ TEST(GridAstar, StraightLine) {
   EXPECT_EQ(chebyshev.cells.size(), 8u);
 }
 
+TEST(GridAstar, CopiesAndMovesCarryTheirOwnSearch) {
+  const Grid walled({"..#.....",
+                     "..#..#..",
+                     "..#..#..",
+                     ".....#.."});
+  GridAstar astar;
+  EXPECT_FALSE(astar.reached({0, 0}));  // nothing searched yet
+  const GridPath path = astar.find_path(walled.view(), {0, 0}, {7, 0});
+  ASSERT_TRUE(path.found);
+  GridAstar copy(astar);
+  EXPECT_EQ(copy.reached({7, 0}), astar.reached({7, 0}));
+  const GridPath again = copy.find_path(walled.view(), {0, 0}, {7, 0});
+  EXPECT_EQ(again.cells, path.cells);
+  EXPECT_TRUE(astar.reached({7, 0}));  // the copy's search left the original's alone
+  GridAstar moved(std::move(astar));
+  EXPECT_TRUE(moved.reached({7, 0}));
+  astar = GridAstar();  // a moved-from search is assigned a fresh one, and works
+  EXPECT_EQ(astar.find_path(walled.view(), {0, 0}, {7, 0}).cells, path.cells);
+}
+
 TEST(GridAstar, Diagonal) {
   const Grid grid(6, 6);
   GridAstar astar;

@@ -247,9 +247,66 @@ void grow_exactly(std::vector<T>& v, std::uint64_t n) {
 }  // namespace
 
 // ---------------------------------------------------------------------------
+// The search state behind GridAstar.
+
+class GridAstar::Search {
+ public:
+  GridPath find_path(const GridView& grid, GridCell start, GridCell goal, const AstarOptions& options);
+  bool reached(GridCell cell) const;
+
+ private:
+  /// Two searches share the interface. Both keep, per cell, a mark whose
+  /// tag tells whether the cell belongs to the current search: `tag` (seen,
+  /// pushed: the rest of the mark is valid) or `tag + 1` (closed); any other
+  /// tag means "not seen", so nothing is cleared between searches.
+  ///  - General diagonal cost: a 4-ary heap, and per cell a 32-bit mark
+  ///    (tag << 3 | step code) with g, the best known cost (16 bytes).
+  ///  - Diagonal cost 1 (unit steps; grids up to 2^30 cells): a bucket
+  ///    queue, one bucket per f value, and per cell a 16-bit mark
+  ///    (tag << 5 | (f mod 4) << 3 | step code): every open f lies in
+  ///    [f_min, f_min + 2], so f mod 4 gives an open cell's f (its g comes
+  ///    with its open-list entry). The tag has 11 bits: the marks are
+  ///    cleared once every 1023 searches.
+  /// The step code is the step that led to the cell (see grid_astar.cpp).
+  struct CellState {
+    std::uint32_t mark = 0;
+    double g = 0.0;
+  };
+  /// An entry of the general open list, ordered as the 128-bit number
+  /// (f, tie) so that it compares without branches. Entries are never
+  /// updated: a cell pushed again with a lower g leaves a stale entry behind,
+  /// skipped when popped (the cell is closed by then).
+  struct HeapEntry {
+    std::uint64_t f = 0;    ///< Bits of f = g + h as a double (f >= 0, so they order like f).
+    std::uint64_t tie = 0;  ///< (~bits of float(g)) << 32 | cell index: larger g, then smaller index first.
+  };
+  class HeapQueue;  // defined in grid_astar.cpp
+
+  /// Both return whether they reached the goal; then `goal_g` is its g.
+  bool search_general(const GridView& grid, std::uint32_t start, std::uint32_t goal, double diagonal, double weight,
+                      std::size_t max_expansions, std::size_t& expansions, double& goal_g);
+  bool search_unit(const GridView& grid, std::uint32_t start, std::uint32_t goal, std::size_t max_expansions,
+                   std::size_t& expansions, double& goal_g);
+  /// Step code of a cell reached by the most recent search.
+  unsigned step_code(std::size_t index) const;
+
+  std::vector<CellState> cells_;                 ///< General search, grown when first needed.
+  std::vector<std::uint16_t> unit_marks_;        ///< Unit-step search, grown when first needed.
+  std::vector<HeapEntry> heap_;                  ///< General open list, reused between searches.
+  std::vector<HeapEntry> hot_;
+  std::vector<unsigned long long> buckets_[3];   ///< Unit-step open list, reused between searches.
+  std::vector<unsigned long long> sort_scratch_;
+  std::uint32_t general_tag_ = 0;  ///< Even, below 2^29; 0 only before the first general search.
+  std::uint32_t unit_tag_ = 0;     ///< Even, below 2^11; 0 only before the first unit-step search.
+  bool last_unit_ = false;         ///< Which search ran most recently.
+  int width_ = 0;                  ///< Grid of the most recent search (0 when it did not run).
+  int height_ = 0;
+};
+
+// ---------------------------------------------------------------------------
 // General diagonal cost.
 
-class GridAstar::HeapQueue {
+class GridAstar::Search::HeapQueue {
  public:
   HeapQueue(std::vector<HeapEntry>& heap, std::vector<HeapEntry>& hot) : heap_(heap), hot_(hot) {
     heap_.clear();
@@ -361,7 +418,7 @@ class GridAstar::HeapQueue {
 /// One straight step, in the general search's whole cost units.
 constexpr double kCostUnits = 65536.0;
 
-bool GridAstar::search_general(const GridView& grid, std::uint32_t start, std::uint32_t goal, double diagonal,
+bool GridAstar::Search::search_general(const GridView& grid, std::uint32_t start, std::uint32_t goal, double diagonal,
                                double weight, std::size_t max_expansions, std::size_t& expansions_out,
                                double& goal_g) {
   const Neighbourhood around(grid, goal);
@@ -450,7 +507,7 @@ bool GridAstar::search_general(const GridView& grid, std::uint32_t start, std::u
 // ---------------------------------------------------------------------------
 // Unit steps (diagonal cost 1).
 
-bool GridAstar::search_unit(const GridView& grid, std::uint32_t start, std::uint32_t goal,
+bool GridAstar::Search::search_unit(const GridView& grid, std::uint32_t start, std::uint32_t goal,
                             std::size_t max_expansions, std::size_t& expansions_out, double& goal_g) {
   const Neighbourhood around(grid, goal);
   std::uint16_t* const marks = unit_marks_.data();
@@ -603,7 +660,7 @@ bool GridAstar::search_unit(const GridView& grid, std::uint32_t start, std::uint
 
 // ---------------------------------------------------------------------------
 
-GridPath GridAstar::find_path(const GridView& grid, GridCell start, GridCell goal, const AstarOptions& options) {
+GridPath GridAstar::Search::find_path(const GridView& grid, GridCell start, GridCell goal, const AstarOptions& options) {
   if (grid.width <= 0 || grid.height <= 0) {
     throw std::invalid_argument("GridAstar: grid size must be positive, got " + std::to_string(grid.width) + " x " +
                                 std::to_string(grid.height));
@@ -691,16 +748,40 @@ GridPath GridAstar::find_path(const GridView& grid, GridCell start, GridCell goa
   return result;
 }
 
-unsigned GridAstar::step_code(std::size_t index) const {
+unsigned GridAstar::Search::step_code(std::size_t index) const {
   return (last_unit_ ? unit_marks_[index] : cells_[index].mark) & kStepBits;
 }
 
-bool GridAstar::reached(GridCell cell) const {
+bool GridAstar::Search::reached(GridCell cell) const {
   if (cell.x < 0 || cell.y < 0 || cell.x >= width_ || cell.y >= height_) return false;
   const std::size_t index = static_cast<std::size_t>(cell.y) * static_cast<std::size_t>(width_) +
                             static_cast<std::size_t>(cell.x);
   if (last_unit_) return (unit_marks_[index] >> kUnitTagShift) == unit_tag_ + 1;
   return (cells_[index].mark >> kGeneralTagShift) == general_tag_ + 1;
 }
+
+// ---------------------------------------------------------------------------
+
+GridAstar::GridAstar() = default;
+GridAstar::~GridAstar() = default;
+GridAstar::GridAstar(const GridAstar& other)
+    : search_(other.search_ ? std::make_unique<Search>(*other.search_) : nullptr) {}
+GridAstar& GridAstar::operator=(const GridAstar& other) {
+  if (this != &other) {
+    search_ = other.search_ ? std::make_unique<Search>(*other.search_) : nullptr;
+  }
+  return *this;
+}
+GridAstar::GridAstar(GridAstar&&) noexcept = default;
+GridAstar& GridAstar::operator=(GridAstar&&) noexcept = default;
+
+GridPath GridAstar::find_path(const GridView& grid, GridCell start, GridCell goal, const AstarOptions& options) {
+  if (!search_) {
+    search_ = std::make_unique<Search>();
+  }
+  return search_->find_path(grid, start, goal, options);
+}
+
+bool GridAstar::reached(GridCell cell) const { return search_ && search_->reached(cell); }
 
 }  // namespace terraclean::planning

@@ -4,6 +4,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 namespace terraclean::planning {
@@ -77,53 +78,19 @@ class GridAstar {
   /// search that did not run (an end blocked or outside) closed none.
   bool reached(GridCell cell) const;
 
+  /// A search with no buffers yet; the first find_path() makes them. A copy
+  /// has buffers of its own, in the state of the original's; a moved-from
+  /// search starts again with none.
+  GridAstar();
+  ~GridAstar();
+  GridAstar(const GridAstar& other);
+  GridAstar& operator=(const GridAstar& other);
+  GridAstar(GridAstar&&) noexcept;
+  GridAstar& operator=(GridAstar&&) noexcept;
+
  private:
-  /// Two searches share the interface. Both keep, per cell, a mark whose
-  /// tag tells whether the cell belongs to the current search: `tag` (seen,
-  /// pushed: the rest of the mark is valid) or `tag + 1` (closed); any other
-  /// tag means "not seen", so nothing is cleared between searches.
-  ///  - General diagonal cost: a 4-ary heap, and per cell a 32-bit mark
-  ///    (tag << 3 | step code) with g, the best known cost (16 bytes).
-  ///  - Diagonal cost 1 (unit steps; grids up to 2^30 cells): a bucket
-  ///    queue, one bucket per f value, and per cell a 16-bit mark
-  ///    (tag << 5 | (f mod 4) << 3 | step code): every open f lies in
-  ///    [f_min, f_min + 2], so f mod 4 gives an open cell's f (its g comes
-  ///    with its open-list entry). The tag has 11 bits: the marks are
-  ///    cleared once every 1023 searches.
-  /// The step code is the step that led to the cell (see grid_astar.cpp).
-  struct CellState {
-    std::uint32_t mark = 0;
-    double g = 0.0;
-  };
-  /// An entry of the general open list, ordered as the 128-bit number
-  /// (f, tie) so that it compares without branches. Entries are never
-  /// updated: a cell pushed again with a lower g leaves a stale entry behind,
-  /// skipped when popped (the cell is closed by then).
-  struct HeapEntry {
-    std::uint64_t f = 0;    ///< Bits of f = g + h as a double (f >= 0, so they order like f).
-    std::uint64_t tie = 0;  ///< (~bits of float(g)) << 32 | cell index: larger g, then smaller index first.
-  };
-  class HeapQueue;  // defined in grid_astar.cpp
-
-  /// Both return whether they reached the goal; then `goal_g` is its g.
-  bool search_general(const GridView& grid, std::uint32_t start, std::uint32_t goal, double diagonal, double weight,
-                      std::size_t max_expansions, std::size_t& expansions, double& goal_g);
-  bool search_unit(const GridView& grid, std::uint32_t start, std::uint32_t goal, std::size_t max_expansions,
-                   std::size_t& expansions, double& goal_g);
-  /// Step code of a cell reached by the most recent search.
-  unsigned step_code(std::size_t index) const;
-
-  std::vector<CellState> cells_;                 ///< General search, grown when first needed.
-  std::vector<std::uint16_t> unit_marks_;        ///< Unit-step search, grown when first needed.
-  std::vector<HeapEntry> heap_;                  ///< General open list, reused between searches.
-  std::vector<HeapEntry> hot_;
-  std::vector<unsigned long long> buckets_[3];   ///< Unit-step open list, reused between searches.
-  std::vector<unsigned long long> sort_scratch_;
-  std::uint32_t general_tag_ = 0;  ///< Even, below 2^29; 0 only before the first general search.
-  std::uint32_t unit_tag_ = 0;     ///< Even, below 2^11; 0 only before the first unit-step search.
-  bool last_unit_ = false;         ///< Which search ran most recently.
-  int width_ = 0;                  ///< Grid of the most recent search (0 when it did not run).
-  int height_ = 0;
+  class Search;  // the open lists, marks and buffers: grid_astar.cpp
+  std::unique_ptr<Search> search_;
 };
 
 }  // namespace terraclean::planning
