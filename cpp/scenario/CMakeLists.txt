@@ -20,6 +20,7 @@ add_library(terraclean_scenario
   src/json_read.cpp
   src/json_text.cpp
   src/json_write.cpp
+  src/json_writers.cpp
   src/json_layout.cpp
   src/scenario_file.cpp
   src/summary.cpp

@@ -26,6 +26,7 @@
 #include "terraclean/scenario/file_io.hpp"
 #include "terraclean/scenario/json_layout.hpp"
 #include "terraclean/scenario/json_text.hpp"
+#include "terraclean/scenario/json_writers.hpp"
 #include "terraclean/scenario/problem.hpp"
 
 namespace terraclean::planning {
@@ -42,20 +43,13 @@ constexpr std::array<std::string_view, 3> kSearchBounds{"depth", "nodes", "reloc
 
 // ---------------------------------------------------------------- writing --
 
-/// Checks that a number is finite before it is written: JSON has no words for
-/// NaN or infinities (nlohmann would write null), so such a plan is a bug in
-/// its maker, reported as std::domain_error naming the field.
-double finite(double value, const std::string& path) {
-  if (!std::isfinite(value)) {
-    throw std::domain_error("plan_to_json: " + path + ": must be a finite number, got " +
-                            (std::isnan(value) ? std::string("NaN") : value > 0 ? "Infinity" : "-Infinity"));
-  }
-  return value;
-}
+/// JSON has no words for NaN or infinities: such a plan is a bug in its
+/// maker, reported as std::domain_error naming the field.
+constexpr std::string_view kWriter = "plan_to_json";
 
-Json point_json(const Vec2& p, const std::string& path) {
-  return Json::array({finite(p.x(), path + "/0"), finite(p.y(), path + "/1")});
-}
+double finite(double value, const std::string& path) { return scenario::finite_number(value, kWriter, path); }
+
+Json point_json(const Vec2& p, const std::string& path) { return scenario::point_json(p, kWriter, path); }
 
 Json push_json(const Push& push, const std::string& path) {
   Json route = Json::array();

@@ -2,6 +2,7 @@
 
 #include "terraclean/scenario/json.hpp"
 #include "terraclean/scenario/json_layout.hpp"
+#include "terraclean/scenario/json_writers.hpp"
 
 namespace terraclean::scenario {
 namespace {
@@ -9,17 +10,6 @@ namespace {
 using Json = nlohmann::ordered_json;
 
 Json point(const Vec2& p) { return Json::array({p.x(), p.y()}); }
-
-Json territory_json(const geometry::ConvexRegion& territory) {
-  if (territory.is_circle()) {
-    return {{"circle", {{"center", point(territory.center())}, {"radius", territory.radius()}}}};
-  }
-  Json vertices = Json::array();
-  for (const Vec2& vertex : territory.vertices()) {
-    vertices.push_back(point(vertex));
-  }
-  return {{"polygon", vertices}};
-}
 
 Json robot_json(const Robot& robot) {
   Json json = {{"pose", Json::array({robot.pose.position.x(), robot.pose.position.y(), robot.pose.heading})},
@@ -62,7 +52,7 @@ Json scenario_to_json(const Scenario& scenario) {
   return {{"format", kScenarioFormat},
           {"version", kScenarioVersion},
           {"name", scenario.name},
-          {"territory", territory_json(scenario.territory)},
+          {"territory", territory_json(scenario.territory, "scenario_to_json", "/territory")},
           {"line_width", scenario.line_width},
           {"robot", robot_json(scenario.robot)},
           {"objects", objects},

@@ -3,40 +3,20 @@
 
 #include "terraclean/vision/detections_json.hpp"
 
-#include <cmath>
-#include <stdexcept>
+#include <string_view>
+
+#include "terraclean/scenario/json_writers.hpp"
 
 namespace terraclean::vision {
 namespace {
 
 using Json = nlohmann::ordered_json;
 
-/// JSON has no NaN or infinities (nlohmann would write null): such a value is
-/// a bug upstream, reported naming the field.
-double finite(double value, const std::string& path) {
-  if (!std::isfinite(value)) {
-    throw std::domain_error("detections_to_json: " + path + ": must be a finite number, got " +
-                            (std::isnan(value) ? std::string("NaN") : value > 0 ? "Infinity" : "-Infinity"));
-  }
-  return value;
-}
+constexpr std::string_view kWriter = "detections_to_json";
 
-Json point_json(const Vec2& p, const std::string& path) {
-  return Json::array({finite(p.x(), path + "/0"), finite(p.y(), path + "/1")});
-}
+double finite(double value, const std::string& path) { return scenario::finite_number(value, kWriter, path); }
 
-Json territory_json(const geometry::ConvexRegion& territory) {
-  if (territory.is_circle()) {
-    return {{"circle",
-             {{"center", point_json(territory.center(), "/territory/circle/center")},
-              {"radius", finite(territory.radius(), "/territory/circle/radius")}}}};
-  }
-  Json vertices = Json::array();
-  for (std::size_t i = 0; i < territory.vertices().size(); ++i) {
-    vertices.push_back(point_json(territory.vertices()[i], "/territory/polygon/" + std::to_string(i)));
-  }
-  return {{"polygon", std::move(vertices)}};
-}
+Json point_json(const Vec2& p, const std::string& path) { return scenario::point_json(p, kWriter, path); }
 
 }  // namespace
 
@@ -44,7 +24,7 @@ nlohmann::ordered_json detections_to_json(const Detections& detections) {
   Json document;
   document["format"] = kDetectionsFormat;
   document["version"] = kDetectionsVersion;
-  document["territory"] = detections.territory ? territory_json(*detections.territory) : Json(nullptr);
+  document["territory"] = detections.territory ? scenario::territory_json(*detections.territory, kWriter, "/territory") : Json(nullptr);
   Json objects = Json::array();
   for (std::size_t i = 0; i < detections.objects.size(); ++i) {
     const TrackedObject& object = detections.objects[i];
