@@ -16,6 +16,7 @@ add_library(terraclean_scenario
   src/scenario.cpp
   src/problem.cpp
   src/number_text.cpp
+  src/short_text.cpp
   src/validate.cpp
   src/json_read.cpp
   src/json_text.cpp

@@ -119,6 +119,29 @@ TEST(ScenarioJson, NumberTooLargeForADoubleIsMalformedWithItsPlace) {
   EXPECT_NE(p.rule.find("1e999"), std::string::npos) << p.rule;
 }
 
+TEST(ScenarioJson, LongValuesAreCutWithoutSplittingAUtf8Sequence) {
+  std::string accents;
+  for (int k = 0; k < 50; ++k) {
+    accents += "\xc3\xa9";  // e acute: two bytes
+  }
+  for (const std::string& prefix : {std::string(), std::string("x")}) {  // both parities of the cut
+    Problem p;
+    try {
+      parse_scenario("{\"line_width\": \"" + prefix + accents + "\"}", "bad.json");
+    } catch (const ScenarioError& error) {
+      for (const Problem& problem : error.problems()) {
+        if (problem.path == "/line_width") p = problem;
+      }
+    }
+    ASSERT_GE(p.value.size(), 4u) << p.value;
+    EXPECT_LE(p.value.size(), 60u) << p.value;
+    EXPECT_EQ(p.value.substr(p.value.size() - 3), "...");
+    const std::string kept = p.value.substr(0, p.value.size() - 3);
+    const unsigned char last = static_cast<unsigned char>(kept.back());
+    EXPECT_NE(last, 0xC3U) << "a lead byte without its continuation";
+  }
+}
+
 TEST(ScenarioJson, EmptyAndNonObjectDocuments) {
   EXPECT_EQ(only_problem("").path, "line 1, column 1");
   EXPECT_NE(only_problem("[1, 2]").rule.find("must be a JSON object"), std::string::npos);

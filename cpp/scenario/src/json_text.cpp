@@ -4,6 +4,7 @@
 #include <cmath>
 #include <utility>
 
+#include "short_text.hpp"
 #include "terraclean/scenario/problem.hpp"
 
 namespace terraclean::scenario {
@@ -123,14 +124,7 @@ Json parse_json_text(std::string_view text, const std::string& source) {
 std::string value_text(const Json& value) {
   std::string text;
   append_value_text(value, text);
-  if (text.size() > kValueTextLimit) {
-    std::size_t cut = kValueTextLimit - 3;
-    while (cut > 0 && (static_cast<unsigned char>(text[cut]) & 0xC0U) == 0x80U) {
-      --cut;  // do not split a UTF-8 sequence
-    }
-    text = text.substr(0, cut) + "...";
-  }
-  return text;
+  return detail::shortened(std::move(text), kValueTextLimit);
 }
 
 /// JSON pointer escaping of one key (RFC 6901).

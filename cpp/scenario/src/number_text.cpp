@@ -3,6 +3,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "short_text.hpp"
+
 namespace terraclean::scenario::detail {
 
 std::string number_text(double value) {
@@ -30,15 +32,7 @@ std::string metres_text(double metres) {
 
 std::string json_text(const nlohmann::ordered_json& value) {
   constexpr std::size_t kLimit = 60;
-  std::string text = value.dump(-1, ' ', false, nlohmann::ordered_json::error_handler_t::replace);
-  if (text.size() > kLimit) {
-    std::size_t cut = kLimit - 3;
-    while (cut > 0 && (static_cast<unsigned char>(text[cut]) & 0xC0U) == 0x80U) {
-      --cut;  // do not split a UTF-8 sequence
-    }
-    text = text.substr(0, cut) + "...";
-  }
-  return text;
+  return shortened(value.dump(-1, ' ', false, nlohmann::ordered_json::error_handler_t::replace), kLimit);
 }
 
 }  // namespace terraclean::scenario::detail
