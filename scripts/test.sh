@@ -12,8 +12,11 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs=$(nproc)
 
-# One build serves the wheel and the C++ tests: what is tested is what is installed.
-export TERRACLEAN_BUILD_DIR=build/test
+# One build serves the wheel and the C++ tests: what is tested is what is
+# installed. It is the demo's build too (scripts/setup.sh's default), so
+# that after `scripts/demo.sh` only the tests are left to compile: turning
+# the tests on changes no compile flag of the core.
+export TERRACLEAN_BUILD_DIR=build/release
 export TERRACLEAN_CMAKE_DEFINES="-Ccmake.define.TERRACLEAN_BUILD_TESTS=ON"
 bash scripts/setup.sh
 
