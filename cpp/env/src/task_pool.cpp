@@ -85,7 +85,10 @@ TaskPool::~TaskPool() {
 }
 
 void TaskPool::run(Call call, const void* context) {
-  start(call, context);
+  if (started_) {
+    throw std::logic_error("TaskPool: run() while a batch is started; finish() it first");
+  }
+  publish(call, context, /*workers_spin_after=*/true);
   finish();
 }
 
@@ -93,7 +96,9 @@ void TaskPool::start(Call call, const void* context) {
   if (started_) {
     throw std::logic_error("TaskPool: start() while a batch is started; finish() it first");
   }
-  publish(call, context);
+  // The caller is away until finish(), doing its own work: workers that
+  // spin after this batch would only take its core.
+  publish(call, context, /*workers_spin_after=*/false);
 }
 
 void TaskPool::finish() {
@@ -105,13 +110,14 @@ void TaskPool::finish() {
   started_ = false;
 }
 
-void TaskPool::publish(Call call, const void* context) {
+void TaskPool::publish(Call call, const void* context, bool workers_spin_after) {
   bool sleepers = false;
   {
     const std::lock_guard lock(mutex_);
     const std::uint64_t generation = ++generation_;
     call_ = call;
     context_ = context;
+    spin_after_ = workers_spin_after;
     done_count_.store(0, std::memory_order_relaxed);
     for (std::size_t t = 0; t < chunk_count_; ++t) {
       chunks_[t].cursor.store(tag(generation) | chunks_[t].begin, std::memory_order_release);
@@ -184,6 +190,7 @@ void TaskPool::work(std::size_t t) {
     }
     Call call = nullptr;
     const void* context = nullptr;
+    bool spin_after = true;
     {
       std::unique_lock lock(mutex_);
       if (!stopping_ && generation_ == seen) {
@@ -197,8 +204,9 @@ void TaskPool::work(std::size_t t) {
       seen = generation_;
       call = call_;
       context = context_;
+      spin_after = spin_after_;
     }
-    spin = Clock::now() - idle_since < kSpin;
+    spin = spin_after && Clock::now() - idle_since < kSpin;
     drain(t, seen, call, context);
   }
 }

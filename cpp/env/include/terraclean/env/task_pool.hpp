@@ -31,7 +31,9 @@ namespace terraclean::env {
 /// Between batches a worker spins for at most 100 microseconds (waking a
 /// sleeping thread takes about as long as a batch of short tasks), then
 /// sleeps on a condition variable; it does not spin at all while batches
-/// come further apart than that. A pool with no batch costs no CPU.
+/// come further apart than that, nor after a batch that was start()ed (its
+/// caller is busy with its own work, and spinning would take its core). A
+/// pool with no batch costs no CPU.
 ///
 /// Not thread-safe: one thread at a time calls run(), start() and finish().
 class TaskPool {
@@ -71,7 +73,9 @@ class TaskPool {
     std::size_t end = 0;
   };
 
-  void publish(Call call, const void* context);
+  /// Hands the batch to the workers; `workers_spin_after` says whether they
+  /// spin for the next batch when done with this one.
+  void publish(Call call, const void* context, bool workers_spin_after);
   void drain(std::size_t t, std::uint64_t generation, Call call, const void* context);
   void wait_done();
   void work(std::size_t t);
@@ -93,6 +97,7 @@ class TaskPool {
   std::uint64_t generation_ = 0;
   Call call_ = nullptr;
   const void* context_ = nullptr;
+  bool spin_after_ = true;
   bool stopping_ = false;
   std::size_t sleeping_ = 0;     ///< Workers waiting on wake_.
   bool caller_waiting_ = false;  ///< The calling thread waits on done_.
