@@ -33,6 +33,7 @@
 #include "stop_signal.hpp"
 #include "terraclean/behavior/executive.hpp"
 #include "terraclean/behavior/vision_perception.hpp"
+#include "terraclean/link/counters_json.hpp"
 #include "terraclean/link/frame_grabber.hpp"
 #include "terraclean/link/link_robot_driver.hpp"
 #include "terraclean/link/link_url.hpp"
@@ -132,14 +133,6 @@ struct LoopTimes {
   }
 };
 
-nlohmann::ordered_json counters_json(const firmware::LinkCounters& counters) {
-  return {{"frames_ok", counters.frames_ok},     {"bad_crc", counters.bad_crc},
-          {"bad_length", counters.bad_length},   {"bad_flags", counters.bad_flags},
-          {"unknown_message", counters.unknown_message}, {"bad_signature", counters.bad_signature},
-          {"replayed", counters.replayed},       {"unsigned_refused", counters.unsigned_refused},
-          {"sequence_lost", counters.sequence_lost}, {"garbage_bytes", counters.garbage_bytes}};
-}
-
 void validate(const ControlArguments& args) {
   if (!(args.rate >= 1.0 && args.rate <= 200.0)) {
     throw std::invalid_argument("--rate must be within [1, 200] Hz, got " + std::to_string(args.rate));
@@ -228,7 +221,7 @@ int run_control(const ControlArguments& args) {
           {"stops_sent", health.stops_sent},
           {"telemetry_received", health.telemetry_received},
           {"overruns", health.overruns},
-          {"counters", counters_json(driver.counters())}}}};
+          {"counters", link::counters_json(driver.counters())}}}};
     if (run != nullptr) {
       fields["pushes"] = {{"attempted", run->pushes_attempted}, {"succeeded", run->pushes_succeeded}};
       fields["replans"] = run->replans;

@@ -7,22 +7,20 @@
 
 #include <chrono>
 #include <cmath>
-#include <condition_variable>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
 #include <memory>
-#include <mutex>
 #include <nlohmann/json.hpp>
 #include <numbers>
-#include <optional>
 #include <stdexcept>
-#include <thread>
 
 #include "commands.hpp"
 #include "exit_codes.hpp"
 #include "stop_signal.hpp"
 #include "terraclean/behavior/sim_camera.hpp"
+#include "terraclean/link/camera_streamer.hpp"
+#include "terraclean/link/counters_json.hpp"
 #include "terraclean/link/link_url.hpp"
 #include "terraclean/link/mjpeg_server.hpp"
 #include "terraclean/link/robot_simulator.hpp"
@@ -64,82 +62,11 @@ double monotonic_seconds(Clock::time_point time) {
   return std::chrono::duration<double>(time.time_since_epoch()).count();
 }
 
-/// The synthetic camera on its own thread: the loop hands it the scene at
-/// each frame time; it renders, encodes and publishes the newest one.
-class CameraStreamer {
- public:
-  CameraStreamer(const scenario::Scenario& scenario, const vision::PinholeCamera& camera,
-                 const vision::CameraNoise& noise, const link::MjpegServerConfig& server)
-      : renderer_(scenario, camera, noise), server_(server), thread_([this] { run(); }) {}
-
-  ~CameraStreamer() {
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      stopping_ = true;
-    }
-    changed_.notify_all();
-    thread_.join();
-  }
-
-  /// The scene now; replaces one the thread has not rendered yet.
-  void capture(vision::SceneState scene) {
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      pending_ = std::move(scene);
-    }
-    changed_.notify_all();
-  }
-
-  std::string url() const { return server_.url(); }
-  link::MjpegStats stats() const { return server_.stats(); }
-  std::uint64_t rendered() const {
-    std::lock_guard<std::mutex> lock(mutex_);
-    return index_;
-  }
-
- private:
-  void run() {
-    cv::Mat image;
-    for (;;) {
-      vision::SceneState scene;
-      std::uint64_t index = 0;
-      {
-        std::unique_lock<std::mutex> lock(mutex_);
-        changed_.wait(lock, [&] { return stopping_ || pending_.has_value(); });
-        if (stopping_) {
-          return;
-        }
-        scene = std::move(*pending_);
-        pending_.reset();
-        index = index_++;
-      }
-      renderer_.render(scene, index, image);
-      server_.publish(image);
-    }
-  }
-
-  vision::CameraRenderer renderer_;
-  link::MjpegServer server_;
-  mutable std::mutex mutex_;
-  std::condition_variable changed_;
-  std::optional<vision::SceneState> pending_;
-  std::uint64_t index_ = 0;
-  bool stopping_ = false;
-  std::thread thread_;
-};
-
-nlohmann::ordered_json counters_json(const firmware::LinkCounters& counters) {
-  return {{"frames_ok", counters.frames_ok},
-          {"bad_crc", counters.bad_crc},
-          {"bad_length", counters.bad_length},
-          {"bad_flags", counters.bad_flags},
-          {"unknown_message", counters.unknown_message},
-          {"bad_signature", counters.bad_signature},
-          {"replayed", counters.replayed},
-          {"unsigned_refused", counters.unsigned_refused},
-          {"sequence_lost", counters.sequence_lost},
-          {"garbage_bytes", counters.garbage_bytes},
-          {"rejected", counters.rejected()}};
+/// The link counters robot-sim reports: control's, and the frames rejected.
+nlohmann::ordered_json robot_sim_counters_json(const firmware::LinkCounters& counters) {
+  nlohmann::ordered_json json = link::counters_json(counters);
+  json["rejected"] = counters.rejected();
+  return json;
 }
 
 struct LoopStats {
@@ -150,7 +77,7 @@ struct LoopStats {
 
 nlohmann::ordered_json report_json(const scenario::Scenario& scenario, const link::RobotSimulator& robot,
                                    const std::string& link_url, const LoopStats& loop, int watchdog_ms,
-                                   const CameraStreamer* camera, double camera_fps) {
+                                   const link::CameraStreamer* camera, double camera_fps) {
   const sim::Simulator& simulator = robot.simulator();
   nlohmann::ordered_json objects = nlohmann::ordered_json::array();
   for (const sim::ObjectState& state : simulator.objects()) {
@@ -183,7 +110,7 @@ nlohmann::ordered_json report_json(const scenario::Scenario& scenario, const lin
         {"odometry", {odometry.x, odometry.y, odometry.theta}},
         {"collisions", simulator.collisions()},
         {"time_outside", simulator.time_outside()}}},
-      {"link", {{"url", link_url}, {"counters", counters_json(robot.core().counters())}}},
+      {"link", {{"url", link_url}, {"counters", robot_sim_counters_json(robot.core().counters())}}},
       {"commands",
        {{"wheel_speed", robot.wheel_commands()},
         {"stop", robot.stop_commands()},
@@ -295,7 +222,7 @@ int run_robot_sim(const RobotSimArguments& args) {
   if (!args.calib_out.empty()) {
     vision::save_calibration(vision::Calibration::of(camera), args.calib_out);
   }
-  std::unique_ptr<CameraStreamer> streamer;
+  std::unique_ptr<link::CameraStreamer> streamer;
   if (args.camera_stream >= 0) {
     link::MjpegServerConfig server;
     server.host = address.host.empty() ? std::string("0.0.0.0") : address.host;
@@ -303,7 +230,7 @@ int run_robot_sim(const RobotSimArguments& args) {
     server.jpeg_quality = args.jpeg_quality;
     vision::CameraNoise noise = vision::CameraNoise::scaled(args.camera_noise, args.seed);
     try {
-      streamer = std::make_unique<CameraStreamer>(loaded, camera, noise, server);
+      streamer = std::make_unique<link::CameraStreamer>(loaded, camera, noise, server);
     } catch (const link::LinkError& error) {
       throw std::invalid_argument(std::string("--camera-stream: ") + error.what());
     }

@@ -13,6 +13,8 @@
 #include <variant>
 
 #include "bindings.hpp"
+#include "json_convert.hpp"
+#include "terraclean/link/counters_json.hpp"
 #include "terraclean/link/link_url.hpp"
 #include "terraclean/link/robot_connection.hpp"
 #include "terraclean/link/signing_key_file.hpp"
@@ -171,13 +173,12 @@ class RobotLink {
   py::dict counters() const {
     const firmware::LinkCounters none;
     const firmware::LinkCounters& c = connection_ ? connection_->counters() : none;
-    return py::dict("frames_ok"_a = c.frames_ok, "bad_crc"_a = c.bad_crc, "bad_length"_a = c.bad_length,
-                    "bad_flags"_a = c.bad_flags, "unknown_message"_a = c.unknown_message,
-                    "bad_signature"_a = c.bad_signature, "replayed"_a = c.replayed,
-                    "unsigned_refused"_a = c.unsigned_refused, "sequence_lost"_a = c.sequence_lost,
-                    "garbage_bytes"_a = c.garbage_bytes, "commands_sent"_a = commands_sent_,
-                    "stops_sent"_a = stops_sent_, "telemetry_received"_a = telemetry_received_,
-                    "acknowledgements"_a = acknowledgements_);
+    py::dict counters(to_python(link::counters_json(c)));
+    counters["commands_sent"] = commands_sent_;
+    counters["stops_sent"] = stops_sent_;
+    counters["telemetry_received"] = telemetry_received_;
+    counters["acknowledgements"] = acknowledgements_;
+    return counters;
   }
 
   /// Stops the robot (once) and closes the link.

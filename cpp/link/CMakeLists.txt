@@ -1,6 +1,8 @@
 # PC side of the robot link: transports (UDP, serial) under the firmware's
 # frame codec, a URL factory, and the PC end of the protocol.
 add_library(terraclean_link
+  src/camera_streamer.cpp
+  src/counters_json.cpp
   src/file_descriptor.cpp
   src/udp_link.cpp
   src/serial_link.cpp
