@@ -237,18 +237,24 @@ py::tuple step_tuple(const BatchArrays& batch, bool macro) {
   return py::make_tuple(batch.observation(), batch.rewards, batch.terminated, batch.truncated, batch.info(macro));
 }
 
-/// Checks a step's actions and seeds and starts it: the C++ inputs of
-/// VectorEnv::start_step() or start_step_macro(), which copy them.
-void start(env::VectorEnv& v, const py::handle& actions, const py::handle& autoreset_seeds, BatchArrays& batch) {
+/// Checks a step's actions and seeds, and steps the envs with the GIL
+/// released: the whole step (VectorEnv::step() or step_macro()), or with
+/// `started` only its first half (start_step() or start_step_macro(), which
+/// copy the inputs), so that the workers know to spin for the next batch
+/// only after a whole one.
+void step_envs(env::VectorEnv& v, const py::handle& actions, const py::handle& autoreset_seeds, BatchArrays& batch,
+               bool started) {
   const Seeds seeds = per_env<Seeds>(autoreset_seeds, v.size(), "autoreset_seeds");
+  const std::span<const std::uint64_t> seed_span(seeds.data(), v.size());
   if (macro_mode(v)) {
     const Integers indices = macro_actions(actions, v.size(), v.action_count());
+    const std::span<const std::int64_t> index_span(indices.data(), v.size());
     py::gil_scoped_release release;
-    v.start_step_macro({indices.data(), v.size()}, {seeds.data(), v.size()}, batch.outputs);
+    started ? v.start_step_macro(index_span, seed_span, batch.outputs) : v.step_macro(index_span, seed_span, batch.outputs);
   } else {
     const std::vector<double> speeds = wheel_actions(actions, v.size());
     py::gil_scoped_release release;
-    v.start_step(speeds, {seeds.data(), v.size()}, batch.outputs);
+    started ? v.start_step(speeds, seed_span, batch.outputs) : v.step(speeds, seed_span, batch.outputs);
   }
 }
 
@@ -360,8 +366,7 @@ void bind_vector_env(py::module_& m) {
                                     "use step_macro()");
             }
             BatchArrays batch(*b.v, image_observations(observation), false);
-            start(*b.v, actions, autoreset_seeds, batch);
-            finish(*b.v);
+            step_envs(*b.v, actions, autoreset_seeds, batch, /*started=*/false);
             return step_tuple(batch, false);
           },
           "actions"_a, "autoreset_seeds"_a, "observation"_a = "vector",
@@ -377,8 +382,7 @@ void bind_vector_env(py::module_& m) {
               throw py::value_error("step_macro() is for macro mode; this VectorEnv is in velocity mode: use step()");
             }
             BatchArrays batch(*b.v, image_observations(observation), true);
-            start(*b.v, actions, autoreset_seeds, batch);
-            finish(*b.v);
+            step_envs(*b.v, actions, autoreset_seeds, batch, /*started=*/false);
             return step_tuple(batch, true);
           },
           "actions"_a, "autoreset_seeds"_a, "observation"_a = "vector",
@@ -390,7 +394,7 @@ void bind_vector_env(py::module_& m) {
              const std::string& observation) {
             check_not_sent(b, "send");
             auto batch = std::make_unique<BatchArrays>(*b.v, image_observations(observation), macro_mode(*b.v));
-            start(*b.v, actions, autoreset_seeds, *batch);
+            step_envs(*b.v, actions, autoreset_seeds, *batch, /*started=*/true);
             b.sent = std::move(batch);
           },
           "actions"_a, "autoreset_seeds"_a, "observation"_a = "vector",

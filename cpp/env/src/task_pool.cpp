@@ -118,14 +118,18 @@ void TaskPool::publish(Call call, const void* context, bool workers_spin_after) 
     call_ = call;
     context_ = context;
     spin_after_ = workers_spin_after;
+    published_at_ = Clock::now();
     done_count_.store(0, std::memory_order_relaxed);
     for (std::size_t t = 0; t < chunk_count_; ++t) {
       chunks_[t].cursor.store(tag(generation) | chunks_[t].begin, std::memory_order_release);
     }
-    published_.store(generation, std::memory_order_release);
     sleepers = sleeping_ > 0;
     started_generation_ = generation;
   }
+  // Only now, with the mutex free: a spinning worker that sees the batch
+  // takes the mutex next, and one that found it held would sleep in the
+  // kernel, costing the batch a wake-up (tens of microseconds).
+  published_.store(started_generation_, std::memory_order_release);
   started_call_ = call;
   started_context_ = context;
   started_ = true;
@@ -182,6 +186,7 @@ void TaskPool::work(std::size_t t) {
     // Spin only while batches follow each other within kSpin: a caller
     // that takes longer between batches (a policy's forward pass) gets a
     // worker that sleeps at once, instead of one that burns kSpin a batch.
+    // idle_since: this thread is done with its last batch.
     const Clock::time_point idle_since = Clock::now();
     if (spin) {
       spin_until([&] {
@@ -191,6 +196,7 @@ void TaskPool::work(std::size_t t) {
     Call call = nullptr;
     const void* context = nullptr;
     bool spin_after = true;
+    Clock::time_point published_at;
     {
       std::unique_lock lock(mutex_);
       if (!stopping_ && generation_ == seen) {
@@ -205,8 +211,13 @@ void TaskPool::work(std::size_t t) {
       call = call_;
       context = context_;
       spin_after = spin_after_;
+      published_at = published_at_;
     }
-    spin = spin_after && Clock::now() - idle_since < kSpin;
+    // The caller's pace, not this thread's: the gap between the end of the
+    // last batch and this one's publication, without the time a sleeping
+    // worker takes to wake (which on a virtual machine can itself exceed
+    // kSpin, and would keep a worker asleep for good).
+    spin = spin_after && published_at - idle_since < kSpin;
     drain(t, seen, call, context);
   }
 }

@@ -75,14 +75,30 @@ void VectorEnv::check_index(std::size_t i) const {
   }
 }
 
+namespace {
+
+/// TaskPool's call for VectorEnv: env i's part of the batch.
+void run_env_task(const void* self, std::size_t i) { static_cast<VectorEnv*>(const_cast<void*>(self))->run_task(i); }
+
+}  // namespace
+
 void VectorEnv::start_batch(BatchKind kind, const VectorOutputs& out) {
   batch_ = {kind, out};
-  pool_->start([](const void* self, std::size_t i) { static_cast<VectorEnv*>(const_cast<void*>(self))->run_task(i); },
-               this);
+  pool_->start(&run_env_task, this);
 }
 
 void VectorEnv::finish_batch() {
   pool_->finish();
+  rethrow_first_error();
+}
+
+void VectorEnv::run_batch(BatchKind kind, const VectorOutputs& out) {
+  batch_ = {kind, out};
+  pool_->run(&run_env_task, this);  // a whole batch: the workers spin for the next one
+  rethrow_first_error();
+}
+
+void VectorEnv::rethrow_first_error() {
   const auto first =
       std::find_if(errors_.begin(), errors_.end(), [](const std::exception_ptr& e) { return e != nullptr; });
   if (first != errors_.end()) {
@@ -90,11 +106,6 @@ void VectorEnv::finish_batch() {
     std::fill(errors_.begin(), errors_.end(), nullptr);
     std::rethrow_exception(error);
   }
-}
-
-void VectorEnv::run_batch(BatchKind kind, const VectorOutputs& out) {
-  start_batch(kind, out);
-  finish_batch();
 }
 
 void VectorEnv::run_task(std::size_t i) {

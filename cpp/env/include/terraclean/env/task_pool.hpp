@@ -4,6 +4,7 @@
 /// takes it.
 
 #include <atomic>
+#include <chrono>
 #include <condition_variable>
 #include <cstddef>
 #include <cstdint>
@@ -29,9 +30,9 @@ namespace terraclean::env {
 /// every task.
 ///
 /// Between batches a worker spins for at most 100 microseconds (waking a
-/// sleeping thread takes about as long as a batch of short tasks), then
-/// sleeps on a condition variable; it does not spin at all while batches
-/// come further apart than that, nor after a batch that was start()ed (its
+/// sleeping thread takes about as long as a batch of short tasks, or
+/// longer), then sleeps on a condition variable; it does not spin at all
+/// while the caller publishes batches further apart than that, nor after a batch that was start()ed (its
 /// caller is busy with its own work, and spinning would take its core). A
 /// pool with no batch costs no CPU.
 ///
@@ -98,6 +99,7 @@ class TaskPool {
   Call call_ = nullptr;
   const void* context_ = nullptr;
   bool spin_after_ = true;
+  std::chrono::steady_clock::time_point published_at_{};  ///< When the batch was published.
   bool stopping_ = false;
   std::size_t sleeping_ = 0;     ///< Workers waiting on wake_.
   bool caller_waiting_ = false;  ///< The calling thread waits on done_.

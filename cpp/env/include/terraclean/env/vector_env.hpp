@@ -135,6 +135,10 @@ class VectorEnv {
   /// True between start_step() (or start_step_macro()) and finish_step().
   bool step_started() const;
 
+  /// The running batch's work for env i; an exception goes to the batch's
+  /// errors. For the pool's threads only.
+  void run_task(std::size_t i);
+
   /// One flag per env: 1 where the previous step ended the episode, so that
   /// the next step resets the env.
   std::span<const std::uint8_t> autoreset_pending() const { return pending_; }
@@ -157,9 +161,9 @@ class VectorEnv {
   /// Waits for the started batch; rethrows the exception of the
   /// lowest-numbered env that threw.
   void finish_batch();
+  /// Runs batch `kind` whole (TaskPool::run()).
   void run_batch(BatchKind kind, const VectorOutputs& out);
-  /// The started batch's work for env i; an exception goes to errors_[i].
-  void run_task(std::size_t i);
+  void rethrow_first_error();
   /// Checks a step's arguments and copies them for the batch.
   void prepare_step(std::span<const double> wheel_speeds, std::span<const std::uint64_t> autoreset_seeds,
                     const VectorOutputs& out);
