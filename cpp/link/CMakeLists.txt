@@ -10,6 +10,7 @@ add_library(terraclean_link
   src/link_robot_driver.cpp
   src/robot_simulator.cpp
   src/signing_key_file.cpp
+  src/tcp_listener.cpp
   src/mjpeg_server.cpp
   src/frame_grabber.cpp)
 add_library(terraclean::link ALIAS terraclean_link)

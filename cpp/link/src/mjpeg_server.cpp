@@ -2,9 +2,6 @@
 
 #include "terraclean/link/mjpeg_server.hpp"
 
-#include <netdb.h>
-#include <netinet/in.h>
-#include <netinet/tcp.h>
 #include <sys/socket.h>
 
 #include <cerrno>
@@ -15,6 +12,7 @@
 #include <string_view>
 
 #include "terraclean/link/link.hpp"
+#include "terraclean/link/tcp_listener.hpp"
 
 namespace terraclean::link {
 
@@ -27,30 +25,6 @@ constexpr int kRequestTimeoutMs = 2000;
 /// How long a snapshot request waits for the first frame.
 constexpr auto kSnapshotWait = std::chrono::seconds(2);
 
-std::string endpoint(const std::string& host, std::uint16_t port) {
-  const bool ipv6 = host.find(':') != std::string::npos;
-  return (ipv6 ? "[" + host + "]" : host) + ":" + std::to_string(port);
-}
-
-/// Writes all of `bytes`; false once the peer is gone.
-bool send_all(int fd, const void* data, std::size_t size) {
-  const auto* bytes = static_cast<const char*>(data);
-  while (size > 0) {
-    const ssize_t sent = ::send(fd, bytes, size, MSG_NOSIGNAL);
-    if (sent < 0) {
-      if (errno == EINTR) {
-        continue;
-      }
-      return false;
-    }
-    bytes += sent;
-    size -= static_cast<std::size_t>(sent);
-  }
-  return true;
-}
-
-bool send_text(int fd, std::string_view text) { return send_all(fd, text.data(), text.size()); }
-
 /// The request target of an HTTP request head ("GET /x?y HTTP/1.1" -> "/x"),
 /// or empty when the head is not a GET.
 std::string request_path(std::string_view head) {
@@ -61,30 +35,6 @@ std::string request_path(std::string_view head) {
   std::string_view target = head.substr(4, end == std::string_view::npos ? std::string_view::npos : end - 4);
   target = target.substr(0, target.find_first_of("?#"));
   return std::string(target);
-}
-
-/// Reads the request head, up to the blank line.
-std::string read_request(int fd) {
-  std::string head;
-  char buffer[1024];
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(kRequestTimeoutMs);
-  while (head.find("\r\n\r\n") == std::string::npos && head.find("\n\n") == std::string::npos &&
-         head.size() < kMaxRequest) {
-    const auto left =
-        std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now()).count();
-    if (left <= 0 || !wait_ready(fd, static_cast<int>(left), false, "MJPEG client")) {
-      break;
-    }
-    const ssize_t got = ::recv(fd, buffer, sizeof buffer, 0);
-    if (got < 0 && errno == EINTR) {
-      continue;
-    }
-    if (got <= 0) {
-      break;
-    }
-    head.append(buffer, static_cast<std::size_t>(got));
-  }
-  return head;
 }
 
 }  // namespace
@@ -99,43 +49,8 @@ MjpegServer::MjpegServer(const MjpegServerConfig& config) : config_(config) {
   if (config.jpeg_quality < 1 || config.jpeg_quality > 100) {
     throw std::invalid_argument("JPEG quality must be 1..100, got " + std::to_string(config.jpeg_quality));
   }
-  const std::string where = "MJPEG server on " + endpoint(config.host, config.port);
-  addrinfo hints{};
-  hints.ai_family = AF_UNSPEC;
-  hints.ai_socktype = SOCK_STREAM;
-  hints.ai_flags = AI_PASSIVE;
-  addrinfo* addresses = nullptr;
-  const std::string service = std::to_string(config.port);
-  const int status =
-      getaddrinfo(config.host.empty() ? nullptr : config.host.c_str(), service.c_str(), &hints, &addresses);
-  if (status != 0) {
-    throw LinkError(where + ": cannot resolve host \"" + config.host + "\": " + gai_strerror(status));
-  }
-  std::string last_error = "no address";
-  for (addrinfo* address = addresses; address != nullptr; address = address->ai_next) {
-    FileDescriptor fd(::socket(address->ai_family, address->ai_socktype | SOCK_CLOEXEC, address->ai_protocol));
-    if (!fd.valid()) {
-      last_error = std::strerror(errno);
-      continue;
-    }
-    const int yes = 1;
-    ::setsockopt(fd.get(), SOL_SOCKET, SO_REUSEADDR, &yes, sizeof yes);
-    if (::bind(fd.get(), address->ai_addr, address->ai_addrlen) != 0 || ::listen(fd.get(), 16) != 0) {
-      last_error = std::strerror(errno);
-      continue;
-    }
-    listener_ = std::move(fd);
-    break;
-  }
-  freeaddrinfo(addresses);
-  if (!listener_.valid()) {
-    throw LinkError(where + ": cannot listen: " + last_error);
-  }
-  sockaddr_storage local{};
-  socklen_t length = sizeof local;
-  ::getsockname(listener_.get(), reinterpret_cast<sockaddr*>(&local), &length);
-  port_ = local.ss_family == AF_INET6 ? ntohs(reinterpret_cast<const sockaddr_in6*>(&local)->sin6_port)
-                                      : ntohs(reinterpret_cast<const sockaddr_in*>(&local)->sin_port);
+  listener_ = listen_tcp(config.host, config.port, "MJPEG server");
+  port_ = bound_port(listener_);
   acceptor_ = std::thread([this] { accept_loop(); });
 }
 
@@ -224,12 +139,10 @@ void MjpegServer::accept_loop() {
     if (!readable) {
       continue;
     }
-    FileDescriptor socket(::accept4(listener_.get(), nullptr, nullptr, SOCK_CLOEXEC));
+    FileDescriptor socket = accept_client(listener_);
     if (!socket.valid()) {
       continue;  // the client gave up already, or a transient error
     }
-    const int yes = 1;
-    ::setsockopt(socket.get(), IPPROTO_TCP, TCP_NODELAY, &yes, sizeof yes);
     auto client = std::make_shared<Client>();
     client->socket = std::move(socket);
     std::lock_guard<std::mutex> lock(mutex_);
@@ -243,7 +156,7 @@ void MjpegServer::accept_loop() {
 
 void MjpegServer::serve(const std::shared_ptr<Client>& client) {
   const int fd = client->socket.get();
-  const std::string path = request_path(read_request(fd));
+  const std::string path = request_path(read_request_head(fd, kMaxRequest, kRequestTimeoutMs));
   const auto finish = [&] {
     std::lock_guard<std::mutex> lock(mutex_);
     client->finished = true;
