@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "scenario_fixtures.hpp"
@@ -132,6 +133,67 @@ TEST(Executive, StandsStillWhileThePoseIsLostThenCarriesOn) {
   }
   ASSERT_EQ(executive.result().outcome, RunOutcome::cleared) << executive.result().reason;
   EXPECT_GE(executive.result().replans, 1u);
+}
+
+}  // namespace
+}  // namespace terraclean::behavior
+
+namespace terraclean::behavior {
+namespace {
+
+TEST(Executive, SaysItsStateThePushUnderWayAndWhy) {
+  const auto scenario =
+      test::make_scenario(geometry::ConvexRegion::circle({0, 0}, 0.5), -0.2, -0.1, {{"can", 0.25, 0.1}});
+  sim::Simulator simulator(scenario);
+  SimPerception perception(simulator);
+  SimDriver driver(simulator);
+  Executive executive(scenario);
+  WorldView view = perception.observe();
+  executive.begin(view);
+  EXPECT_EQ(executive.state(), "plan");
+  EXPECT_EQ(executive.current_push(), nullptr);
+  std::vector<std::string> states;
+  std::string pushed;
+  for (;;) {
+    const std::optional<control::WheelSpeeds> wheels = executive.tick(view);
+    const std::string state(executive.state());
+    if (states.empty() || states.back() != state) states.push_back(state);
+    if (const planning::Push* push = executive.current_push()) {
+      pushed = push->object;
+      EXPECT_TRUE(state == "approach" || state == "position" || state == "push") << state;
+    } else {
+      EXPECT_TRUE(state != "approach" && state != "position" && state != "push") << state;
+    }
+    if (!wheels) break;
+    driver.drive(*wheels);
+    view = perception.observe();
+  }
+  ASSERT_EQ(executive.result().outcome, RunOutcome::cleared) << executive.result().reason;
+  EXPECT_EQ(pushed, "can");
+  const auto at = [&](const char* state) { return std::find(states.begin(), states.end(), state) - states.begin(); };
+  EXPECT_LT(at("position"), at("push"));
+  EXPECT_EQ(states.back(), "done");
+  EXPECT_EQ(executive.last_reason(), "cleared");
+}
+
+TEST(Executive, SimulateShowsTheExecutiveToAnObserverAfterEveryStep) {
+  const auto scenario =
+      test::make_scenario(geometry::ConvexRegion::circle({0, 0}, 0.5), -0.2, -0.1, {{"can", 0.25, 0.1}});
+  SimulateOptions options;
+  std::size_t steps = 0;
+  std::size_t with_push = 0;
+  std::size_t observed = 0;
+  options.observer = [&](const sim::Simulator&) { ++steps; };
+  options.executive_observer = [&](const Executive& executive, const sim::Simulator& simulator) {
+    ++observed;
+    EXPECT_EQ(observed, steps) << "the step observer runs first";
+    EXPECT_GT(simulator.time(), 0.0);
+    with_push += executive.current_push() != nullptr ? 1 : 0;
+  };
+  const RunResult run = simulate(scenario, options);
+  ASSERT_EQ(run.outcome, RunOutcome::cleared) << run.reason;
+  EXPECT_EQ(observed, steps);
+  EXPECT_GT(with_push, 10u);
 }
 
 }  // namespace

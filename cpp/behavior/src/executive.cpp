@@ -65,7 +65,23 @@ void Executive::begin(const WorldView& view) {
   recoveries_ = 0;
   stuck_since_ = -1.0;
   last_pose_ = view.robot;
+  holding_ = false;
+  last_reason_.clear();
   planner_.begin_run();
+}
+
+std::string_view Executive::state() const {
+  switch (phase_) {
+    case Phase::plan:
+      return holding_ ? "hold" : "plan";
+    case Phase::recover:
+      return "recover";
+    case Phase::skill:
+      return skill_.phase_name();
+    case Phase::done:
+      return "done";
+  }
+  return "done";
 }
 
 void Executive::finish(RunOutcome outcome, std::string reason, const WorldView& view) {
@@ -74,12 +90,14 @@ void Executive::finish(RunOutcome outcome, std::string reason, const WorldView& 
   result_.sim_time = view.time;
   result_.final_pose = view.robot;
   phase_ = Phase::done;
+  last_reason_ = std::string(to_string(outcome)) + (result_.reason.empty() ? "" : ": " + result_.reason);
 }
 
 std::optional<control::WheelSpeeds> Executive::tick(const WorldView& view) {
   if (phase_ == Phase::done) {
     return std::nullopt;
   }
+  holding_ = false;
   if (result_.trajectory.back().time != view.time) {
     result_.path_length += (view.robot.position - last_pose_.position).norm();
     result_.trajectory.push_back({view.time, view.robot});
@@ -105,6 +123,8 @@ std::optional<control::WheelSpeeds> Executive::tick(const WorldView& view) {
       ++result_.replans;
       phase_ = Phase::plan;
     }
+    holding_ = true;
+    last_reason_ = "robot lost: standing still";
     return control::WheelSpeeds{0.0, 0.0};
   }
   for (;;) {
@@ -125,6 +145,8 @@ std::optional<control::WheelSpeeds> Executive::tick(const WorldView& view) {
         }
         if (view.settling && view.time - stuck_since_ < config_.settle_time) {
           // Perception may be wrong for a few frames: look again.
+          holding_ = true;
+          last_reason_ = "no push while perception settles: looking again";
           return control::WheelSpeeds{0.0, 0.0};
         }
         if (!valid_start(scenario_, view) && recoveries_ < 3) {
@@ -132,6 +154,7 @@ std::optional<control::WheelSpeeds> Executive::tick(const WorldView& view) {
           ++recoveries_;
           phase_ = Phase::recover;
           recover_began_ = view.time;
+          last_reason_ = "no push from here: backing away";
           continue;
         }
         if (result_.pushes_unchecked < config_.contact_pushes) {
@@ -171,6 +194,7 @@ std::optional<control::WheelSpeeds> Executive::tick(const WorldView& view) {
       return wheels;
     }
     const std::string object = skill_.push().object;
+    last_reason_ = "push of " + object + ": " + std::string(to_string(skill_.status()));
     switch (skill_.status()) {
       case SkillStatus::succeeded:
         ++result_.pushes_succeeded;

@@ -42,6 +42,18 @@ std::string_view to_string(SkillStatus status) {
   return "unknown";
 }
 
+std::string_view PushSkill::phase_name() const {
+  switch (phase_) {
+    case Phase::approach:
+      return "approach";
+    case Phase::position:
+      return "position";
+    case Phase::push:
+      return "push";
+  }
+  return "push";
+}
+
 PushSkill::PushSkill(const scenario::Robot& robot, const PushSkillConfig& config)
     : robot_(robot), config_(config), follower_(config.control, robot), positioner_(config.control, robot) {}
 

@@ -46,8 +46,17 @@ RunResult simulate(const scenario::Scenario& scenario, const SimulateOptions& op
   sim_options.seed = options.seed;
   sim_options.odometry_noise = options.odometry_noise;
   sim::Simulator simulator(scenario, sim_options);
-  SimDriver driver(simulator, options.observer);
   Executive executive(scenario, options.executive);
+  StepObserver step_observer = options.observer;
+  if (options.executive_observer) {
+    step_observer = [&](const sim::Simulator& stepped) {
+      if (options.observer) {
+        options.observer(stepped);
+      }
+      options.executive_observer(executive, stepped);
+    };
+  }
+  SimDriver driver(simulator, step_observer);
   RunResult result;
   if (options.perception == PerceptionKind::vision) {
     const vision::PinholeCamera camera = framing_camera(scenario, options.camera);

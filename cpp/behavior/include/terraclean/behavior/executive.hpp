@@ -14,6 +14,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <string_view>
 
 #include "terraclean/behavior/perception.hpp"
 #include "terraclean/behavior/push_skill.hpp"
@@ -92,6 +93,16 @@ class Executive {
   std::optional<control::WheelSpeeds> tick(const WorldView& view);
   /// The run so far; its outcome is final once tick() returned nullopt.
   const RunResult& result() const { return result_; }
+  /// What the loop is doing now, for an operator: "plan", "recover" (backing
+  /// away to where paths can start), the push skill's phase ("approach",
+  /// "position", "push"), "hold" (standing still: robot lost or perception
+  /// settling) or "done".
+  std::string_view state() const;
+  /// The push being carried out, or nullptr between pushes.
+  const planning::Push* current_push() const { return phase_ == Phase::skill ? &skill_.push() : nullptr; }
+  /// Why the loop last changed course, in words: how the last push ended,
+  /// why it stands still or backs away, or the run's end; empty at first.
+  const std::string& last_reason() const { return last_reason_; }
 
  private:
   enum class Phase { plan, recover, skill, done };
@@ -110,6 +121,8 @@ class Executive {
   bool unchecked_ = false;  // the current skill is a contact push
   double stuck_since_ = -1.0;  // when the planner last began to find no push [s]; < 0 while it finds one
   scenario::Pose last_pose_;
+  bool holding_ = false;  // the last tick stood still for a lost robot or settling perception
+  std::string last_reason_;
 };
 
 }  // namespace terraclean::behavior

@@ -57,6 +57,9 @@ class PushSkill {
   SkillStatus status() const { return status_; }
   /// True once the push itself has begun (the robot at its start place and heading).
   bool pushing() const { return phase_ == Phase::push; }
+  /// What the skill is doing now: "approach" (following the path), "position"
+  /// (turning to the push heading at the start place) or "push".
+  std::string_view phase_name() const;
   const planning::Push& push() const { return push_; }
 
  private:

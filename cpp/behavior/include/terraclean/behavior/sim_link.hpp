@@ -27,6 +27,10 @@ class SimPerception final : public Perception {
 /// Called after every simulator step, e.g. to record video frames.
 using StepObserver = std::function<void(const sim::Simulator& simulator)>;
 
+/// Called after every step with the executive driving the run, e.g. to show
+/// its state and current push to an operator.
+using ExecutiveObserver = std::function<void(const Executive& executive, const sim::Simulator& simulator)>;
+
 /// Steps the simulator once per control period.
 class SimDriver final : public RobotDriver {
  public:
@@ -61,6 +65,7 @@ struct SimulateOptions {
   FrameObserver frame_observer;    ///< Optional, called with every camera frame (PerceptionKind::vision).
   RunProgress progress;            ///< Optional progress callback.
   StepObserver observer;           ///< Optional, called after every step.
+  ExecutiveObserver executive_observer;  ///< Optional, called after every step, after `observer`.
 };
 
 /// Runs the closed-loop executive on a fresh simulator of `scenario`: the
