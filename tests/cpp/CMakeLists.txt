@@ -16,7 +16,7 @@ function(terraclean_add_gtest part)
   gtest_discover_tests(test_${part} DISCOVERY_TIMEOUT 60)
 endfunction()
 
-foreach(part geometry scenario planning sim vision control behavior env render firmware link)
+foreach(part geometry scenario planning sim vision control behavior env render firmware link console)
   if(TARGET terraclean::${part})
     terraclean_add_gtest(${part})
   endif()
