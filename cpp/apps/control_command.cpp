@@ -14,8 +14,14 @@
 //   {"type": "frame", "time", "mono", "index", "detections"} every frame
 //   {"type": "command", "time", "mono", "seq", "left", "right"} every WHEEL_SPEED
 //   {"type": "end", "outcome", "reason", "loop", "link", ...} how it ended
+// With --ui, each operator action is logged too, with who sent it:
+//   {"type": "operator", "action", "client"}              pause, resume, stop
 // `time` is seconds since the program started, `mono` the machine's
 // monotonic clock [s] (CLOCK_MONOTONIC, the clock robot-sim's command log uses).
+//
+// With --ui PORT, the operator console (docs/console.md) serves the live view
+// and Pause, Resume and STOP; STOP ends the run with outcome
+// stopped_by_operator and exit status 1.
 
 #include <algorithm>
 #include <chrono>
@@ -30,9 +36,11 @@
 
 #include "commands.hpp"
 #include "exit_codes.hpp"
+#include "operator_console.hpp"
 #include "stop_signal.hpp"
 #include "terraclean/behavior/executive.hpp"
 #include "terraclean/behavior/vision_perception.hpp"
+#include "terraclean/console/snapshot_of.hpp"
 #include "terraclean/link/frame_grabber.hpp"
 #include "terraclean/link/link_robot_driver.hpp"
 #include "terraclean/link/link_url.hpp"
@@ -64,6 +72,8 @@ struct ControlArguments {
   int lost_frames = 3;
   double marker_height = 0.0;    // [m]
   bool quiet = false;
+  ConsoleArguments console;
+  bool ui_bind_given = false;
 };
 
 double monotonic_seconds(Clock::time_point time) {
@@ -161,6 +171,7 @@ void validate(const ControlArguments& args) {
   if (!(args.marker_height >= 0.0 && args.marker_height < 1.0)) {
     throw std::invalid_argument("--marker-height must be within [0, 1) m, got " + std::to_string(args.marker_height));
   }
+  validate_console_options(args.console, args.ui_bind_given);
   try {
     link::parse_link_url(args.robot);
   } catch (const link::LinkError& error) {
@@ -209,6 +220,21 @@ int run_control(const ControlArguments& args) {
             {{"scenario", loaded.name}, {"camera", args.camera}, {"robot", args.robot}, {"rate", args.rate},
              {"link_timeout", args.link_timeout}, {"signed", connection_config.signing_key.has_value()}});
   LoopTimes loop;
+  std::unique_ptr<OperatorConsole> console =
+      open_operator_console(args.console, loaded, std::optional<vision::Calibration>(calibration), began);
+  if (console) {
+    // Printed even with --quiet: the token in it is the only way to control the run from the page.
+    std::cout << "control: console " << console->url() << '\n' << std::flush;
+  }
+  const behavior::Executive* running = nullptr;  // once the executive runs, for the console
+  std::optional<vision::Detections> last_detections;
+  console::Snapshot last_snapshot;
+  const auto snapshot_now = [&](const behavior::WorldView& view) {
+    console::Snapshot snapshot = console::snapshot_of(*running, view);
+    if (last_detections) console::mark_detections(snapshot, *last_detections);
+    snapshot.link = console::link_status_of(driver);
+    return snapshot;
+  };
   const auto finish = [&](int status, const std::string& outcome, const std::string& reason,
                           const behavior::RunResult* run) {
     bool acknowledged = false;
@@ -235,6 +261,17 @@ int run_control(const ControlArguments& args) {
       fields["run_time"] = run->sim_time;
     }
     log.write("end", Clock::now(), fields);
+    if (console && running != nullptr) {
+      console::Snapshot snapshot = last_snapshot;
+      snapshot.link = console::link_status_of(driver);
+      snapshot.mode = outcome == "stopped_by_operator" ? console::RunMode::stopped : console::RunMode::ended;
+      snapshot.outcome = outcome;
+      snapshot.reason = reason;
+      snapshot.push.reset();
+      snapshot.stop_acknowledged = acknowledged;
+      console->publish(std::move(snapshot), Clock::now());
+      console->flush(std::chrono::milliseconds(500));
+    }
     const auto summary = loop.to_json(driver.period());
     say(outcome + (reason.empty() ? "" : ": " + reason) + "; loop median period " +
         std::to_string(summary["median_period"].get<double>() * 1000.0) + " ms, p99 " +
@@ -256,6 +293,11 @@ int run_control(const ControlArguments& args) {
         loaded, *camera, std::move(calibration), [&](const vision::Frame& frame, const vision::Detections& seen) {
           log.write("frame", Clock::now(),
                     {{"index", frame.index}, {"frame_time", frame.time}, {"detections", vision::detections_to_json(seen)}});
+          if (console) {
+            last_detections = seen;
+            console->offer_frame(frame, seen, running != nullptr ? running->current_push() : nullptr,
+                                 &last_snapshot, loaded.robot.maneuver_radius);
+          }
         },
         args.marker_height);
 
@@ -292,13 +334,36 @@ int run_control(const ControlArguments& args) {
 
     behavior::Executive executive(loaded);
     executive.begin(view);
+    running = &executive;
     int lost_in_a_row = 0;
+    bool paused = false;
     for (;;) {
-      loop.mark(Clock::now());
+      const Clock::time_point period_began = Clock::now();
+      loop.mark(period_began);
       if (stop_requested()) {
         return finish(kTaskFailed, "interrupted", "stopped by a signal", &executive.result());
       }
-      const std::optional<control::WheelSpeeds> wheels = executive.tick(view);
+      std::optional<std::string> stopped_by;
+      while (console && !stopped_by) {
+        const std::optional<console::OperatorCommand> command = console->take_command();
+        if (!command) break;
+        log.write("operator", Clock::now(), {{"action", console::to_string(command->action)}, {"client", command->client}});
+        say(std::string(console::to_string(command->action)) + " from " + command->client);
+        if (command->action == console::OperatorAction::stop) stopped_by = command->client;
+        if (command->action == console::OperatorAction::pause) paused = true;
+        if (command->action == console::OperatorAction::resume) paused = false;
+      }
+      if (stopped_by) {
+        return finish(kTaskFailed, "stopped_by_operator", "STOP from " + *stopped_by, &executive.result());
+      }
+      // Paused: the executive waits, the robot holds still and the link stays fed.
+      const std::optional<control::WheelSpeeds> wheels =
+          paused ? std::optional<control::WheelSpeeds>(control::WheelSpeeds{0.0, 0.0}) : executive.tick(view);
+      if (console) {
+        last_snapshot = snapshot_now(view);
+        last_snapshot.mode = paused ? console::RunMode::paused : console::RunMode::running;
+        console->publish(last_snapshot, period_began);
+      }
       if (!wheels) {
         const behavior::RunResult& run = executive.result();
         const bool cleared = run.outcome == behavior::RunOutcome::cleared;
@@ -378,8 +443,12 @@ void add_control_command(CLI::App& app, int& status) {
       ->capture_default_str();
   command->add_option("--lost-frames", args->lost_frames, "Stop when the marker is lost for this many frames")
       ->capture_default_str();
-  command->add_flag("-q,--quiet", args->quiet, "Print nothing but errors");
-  command->callback([args, &status] { status = run_reporting_errors([&] { return run_control(*args); }); });
+  command->add_flag("-q,--quiet", args->quiet, "Print nothing but errors (and, with --ui, the console's URL)");
+  add_console_options(*command, args->console);
+  command->callback([args, command, &status] {
+    args->ui_bind_given = command->count("--ui-bind") > 0;
+    status = run_reporting_errors([&] { return run_control(*args); });
+  });
 }
 
 }  // namespace terraclean::apps

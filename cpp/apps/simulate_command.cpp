@@ -1,4 +1,6 @@
 // `terraclean simulate FILE`: a physics run with the closed-loop executive.
+// With --realtime --ui PORT, the operator console (docs/console.md) shows it
+// live: Pause holds the simulation, STOP ends the run (exit status 1).
 
 #include <unistd.h>
 
@@ -12,9 +14,11 @@
 
 #include "commands.hpp"
 #include "exit_codes.hpp"
+#include "operator_console.hpp"
 #include "terraclean/behavior/policy.hpp"
 #include "terraclean/behavior/run_json.hpp"
 #include "terraclean/behavior/sim_link.hpp"
+#include "terraclean/console/snapshot_of.hpp"
 #include "terraclean/render/run_picture.hpp"
 #include "terraclean/scenario/file_io.hpp"
 #include "terraclean/scenario/json.hpp"
@@ -44,6 +48,8 @@ struct SimulateArguments {
   bool draw_detections = false;
   bool realtime = false;
   bool quiet = false;
+  ConsoleArguments console;
+  bool ui_bind_given = false;
 };
 
 /// Video frames every 1/fps of simulated time, into an MP4 via OpenCV.
@@ -176,11 +182,73 @@ int run_simulate(const SimulateArguments& args) {
       camera_video->observe(frame, detections);
     };
   }
+  validate_console_options(args.console, args.ui_bind_given);
+  if (args.console.enabled() && !args.realtime) {
+    throw std::invalid_argument("--ui needs --realtime");
+  }
   std::unique_ptr<VideoRecorder> video;
   if (!args.video.empty()) {
     video = std::make_unique<VideoRecorder>(args.video, loaded);
   }
   const auto began = std::chrono::steady_clock::now();
+  auto realtime_origin = began;  // wall time of simulated time 0, moved on by every pause
+  std::unique_ptr<OperatorConsole> console;
+  if (args.console.enabled()) {
+    std::optional<vision::Calibration> calibration;
+    if (options.perception == behavior::PerceptionKind::vision) {
+      calibration = vision::Calibration::of(behavior::framing_camera(loaded, options.camera));
+    }
+    console = open_operator_console(args.console, loaded, std::move(calibration), began);
+    std::cout << "simulate: console " << console->url() << '\n' << std::flush;
+  }
+  const behavior::Executive* running = nullptr;
+  std::optional<vision::Detections> last_detections;
+  console::Snapshot last_snapshot;
+  std::optional<std::string> stopped_by;
+  if (console) {
+    options.frame_observer = [&, record = options.frame_observer](const vision::Frame& frame,
+                                                                   const vision::Detections& detections) {
+      if (record) record(frame, detections);
+      last_detections = detections;
+      console->offer_frame(frame, detections, running != nullptr ? running->current_push() : nullptr,
+                           &last_snapshot, loaded.robot.maneuver_radius);
+    };
+    options.executive_observer = [&](const behavior::Executive& executive, const sim::Simulator& simulator) {
+      running = &executive;
+      const auto publish = [&](console::RunMode mode) {
+        last_snapshot = console::snapshot_of(executive, behavior::SimPerception(simulator).observe());
+        if (last_detections) console::mark_detections(last_snapshot, *last_detections);
+        last_snapshot.mode = mode;
+        console->publish(last_snapshot, std::chrono::steady_clock::now());
+      };
+      bool paused = false;
+      std::chrono::steady_clock::time_point paused_at;
+      for (;;) {
+        while (const std::optional<console::OperatorCommand> command = console->take_command()) {
+          if (!args.quiet) {
+            std::cout << "simulate: " << console::to_string(command->action) << " from " << command->client << '\n';
+          }
+          if (command->action == console::OperatorAction::stop) stopped_by = command->client;
+          if (command->action == console::OperatorAction::pause && !paused) {
+            paused = true;
+            paused_at = std::chrono::steady_clock::now();
+          }
+          if (command->action == console::OperatorAction::resume && paused) {
+            paused = false;
+            realtime_origin += std::chrono::steady_clock::now() - paused_at;
+          }
+        }
+        if (stopped_by) {
+          if (paused) realtime_origin += std::chrono::steady_clock::now() - paused_at;
+          return;  // the run's progress callback ends it
+        }
+        publish(paused ? console::RunMode::paused : console::RunMode::running);
+        if (!paused) return;
+        // Paused: the simulation holds, so the robot and everything else stand still.
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));
+      }
+    };
+  }
   const bool terminal = !args.quiet && isatty(STDERR_FILENO) != 0;
   auto last_report = began;
   options.observer = [&](const sim::Simulator& simulator) {
@@ -188,7 +256,7 @@ int run_simulate(const SimulateArguments& args) {
       video->observe(simulator);
     }
     if (args.realtime) {
-      std::this_thread::sleep_until(began + std::chrono::duration<double>(simulator.time()));
+      std::this_thread::sleep_until(realtime_origin + std::chrono::duration<double>(simulator.time()));
     }
   };
   options.progress = [&](double time) {
@@ -197,9 +265,21 @@ int run_simulate(const SimulateArguments& args) {
       last_report = now;
       std::fprintf(stderr, "\rsimulated %6.1f s of at most %.0f s", time, loaded.time_limit);
     }
-    return true;
+    return !stopped_by;
   };
   const behavior::RunResult run = behavior::simulate(loaded, options);
+  if (console) {
+    console::Snapshot snapshot = last_snapshot;
+    console::mark_run_end(snapshot, run, loaded);
+    if (stopped_by) {
+      snapshot.mode = console::RunMode::stopped;
+      snapshot.outcome = "stopped_by_operator";
+      snapshot.reason = "STOP from " + *stopped_by;
+      snapshot.stop_acknowledged = true;  // the simulated robot stops with the simulation
+    }
+    console->publish(std::move(snapshot), std::chrono::steady_clock::now());
+    console->flush(std::chrono::milliseconds(500));
+  }
   if (terminal) {
     std::fprintf(stderr, "\r%60s\r", "");
   }
@@ -219,6 +299,10 @@ int run_simulate(const SimulateArguments& args) {
         std::cout << "wrote " << *written << '\n';
       }
     }
+  }
+  if (stopped_by) {
+    std::cerr << "terraclean simulate: stopped_by_operator: STOP from " << *stopped_by << '\n';
+    return kTaskFailed;
   }
   return run.outcome == behavior::RunOutcome::cleared ? kSuccess : kTaskFailed;
 }
@@ -263,8 +347,12 @@ void add_simulate_command(CLI::App& app, int& status) {
   command->add_flag("--draw-detections", args->draw_detections,
                     "Draw what the detector found onto the --camera-video frames");
   command->add_flag("--realtime", args->realtime, "Run no faster than real time");
-  command->add_flag("-q,--quiet", args->quiet, "Print nothing but errors");
-  command->callback([args, &status] { status = run_reporting_errors([&] { return run_simulate(*args); }); });
+  command->add_flag("-q,--quiet", args->quiet, "Print nothing but errors (and, with --ui, the console's URL)");
+  add_console_options(*command, args->console);
+  command->callback([args, command, &status] {
+    args->ui_bind_given = command->count("--ui-bind") > 0;
+    status = run_reporting_errors([&] { return run_simulate(*args); });
+  });
 }
 
 }  // namespace terraclean::apps

@@ -44,6 +44,32 @@ void mark_detections(Snapshot& snapshot, const vision::Detections& detections) {
   snapshot.robot_stale = detections.robot && detections.robot->stale;
 }
 
+void mark_run_end(Snapshot& snapshot, const behavior::RunResult& run, const scenario::Scenario& scenario) {
+  snapshot.run_time = run.sim_time;
+  snapshot.robot = run.final_pose;
+  snapshot.robot_lost = false;
+  snapshot.robot_stale = false;
+  snapshot.objects.clear();
+  snapshot.objects_left = 0;
+  for (const behavior::ObjectResult& object : run.objects) {
+    double radius = 0.0;
+    for (const scenario::Object& given : scenario.objects) {
+      if (given.id == object.id) radius = given.radius;
+    }
+    snapshot.objects.push_back({object.id, object.final_position, radius,
+                                object.removed ? ObjectState::gone : ObjectState::seen});
+    snapshot.objects_left += object.removed ? 0 : 1;
+  }
+  snapshot.push.reset();
+  snapshot.state = "done";
+  snapshot.pushes_attempted = run.pushes_attempted;
+  snapshot.pushes_succeeded = run.pushes_succeeded;
+  snapshot.replans = run.replans;
+  snapshot.mode = RunMode::ended;
+  snapshot.outcome = std::string(behavior::to_string(run.outcome));
+  snapshot.reason = run.reason;
+}
+
 LinkStatus link_status_of(const link::LinkRobotDriver& driver) {
   LinkStatus status;
   const link::LinkHealth& health = driver.health();

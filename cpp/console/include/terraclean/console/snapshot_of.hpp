@@ -19,6 +19,11 @@ Snapshot snapshot_of(const behavior::Executive& executive, const behavior::World
 /// tracker holds: missed objects as unseen, those under the robot as hidden.
 void mark_detections(Snapshot& snapshot, const vision::Detections& detections);
 
+/// Makes `snapshot` the end of the simulated run `run` of `scenario`: its
+/// final robot pose and objects (out ones gone), counts, outcome and reason,
+/// mode ended, no push.
+void mark_run_end(Snapshot& snapshot, const behavior::RunResult& run, const scenario::Scenario& scenario);
+
 /// The link's health and the robot's last telemetry.
 LinkStatus link_status_of(const link::LinkRobotDriver& driver);
 
