@@ -115,7 +115,9 @@ void OperatorConsole::flush(std::chrono::milliseconds timeout) {
     return;
   }
   const Clock::time_point deadline = Clock::now() + timeout;
-  while (Clock::now() < deadline && server_.stats().status_messages < before.status_messages + before.streams_now) {
+  // Two messages a stream: one may have been on its way with an older snapshot when this began.
+  while (Clock::now() < deadline &&
+         server_.stats().status_messages < before.status_messages + 2 * before.streams_now) {
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
 }

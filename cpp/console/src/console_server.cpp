@@ -368,6 +368,15 @@ void ConsoleServer::stream_events(int fd) {
   Clock::time_point last_write = Clock::now();
   while (open) {
     auto [snapshot, generation] = snapshots_.wait_newer(seen, std::chrono::milliseconds(250));
+    if (snapshot) {
+      // At most status_rate messages a second: wait out the interval, then send the newest.
+      const Clock::time_point due = last_sent + interval;
+      if (Clock::now() < due) {
+        std::this_thread::sleep_until(due);
+        std::tie(snapshot, generation) = snapshots_.latest();
+      }
+    }
+    // The events after the snapshot is taken: every event posted before it was published goes out with it.
     std::string out;
     {
       std::lock_guard<std::mutex> lock(mutex_);
@@ -378,12 +387,6 @@ void ConsoleServer::stream_events(int fd) {
       next_event = next_event_;
     }
     if (snapshot) {
-      // At most status_rate messages a second: wait out the interval, then send the newest.
-      const Clock::time_point due = last_sent + interval;
-      if (Clock::now() < due) {
-        std::this_thread::sleep_until(due);
-        std::tie(snapshot, generation) = snapshots_.latest();
-      }
       const auto [frame, frame_generation] = frames_.latest();
       const double frame_age = frame ? std::chrono::duration<double>(Clock::now() - frame->captured).count() : 0.0;
       out += sse(status_message(*snapshot, frame ? std::optional<std::uint64_t>(frame->index) : std::nullopt, frame_age)
