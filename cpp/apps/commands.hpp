@@ -16,5 +16,6 @@ void add_detect_command(CLI::App& app, int& status);
 void add_calibrate_command(CLI::App& app, int& status);
 void add_robot_sim_command(CLI::App& app, int& status);
 void add_control_command(CLI::App& app, int& status);
+void add_report_command(CLI::App& app, int& status);
 
 }  // namespace terraclean::apps

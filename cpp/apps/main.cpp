@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
   add_calibrate_command(app, status);
   add_robot_sim_command(app, status);
   add_control_command(app, status);
+  add_report_command(app, status);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {

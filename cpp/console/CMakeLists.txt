@@ -22,6 +22,9 @@ add_library(terraclean_console
   src/event_tracker.cpp
   src/frame_overlay.cpp
   src/snapshot_of.cpp
+  src/run_report.cpp
+  src/report_of_control_log.cpp
+  src/report_of_simulation.cpp
   src/console_server.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/web_assets.cpp)
 add_library(terraclean::console ALIAS terraclean_console)

@@ -35,6 +35,7 @@ from terraclean._core import (
 )
 from terraclean._errors import PreconditionError, Problem, ScenarioError
 from terraclean._generate import generate
+from terraclean._report import RunReport, report
 
 __version__: str = _core.__version__
 
@@ -72,6 +73,7 @@ __all__ = [
     "Robot",
     "RobotLink",
     "Run",
+    "RunReport",
     "Scenario",
     "ScenarioError",
     "Territory",
@@ -81,6 +83,7 @@ __all__ = [
     "generate",
     "plan",
     "policies",
+    "report",
     "simulate",
     "vector",
     "vision",

@@ -51,7 +51,7 @@
     stats.statusMessages += 1;
     var mode = $("mode");
     mode.textContent = status.mode + (status.outcome ? ": " + status.outcome : "");
-    mode.className = "mode " + status.mode;
+    mode.className = "mode " + (status.outcome === "cleared" ? "running" : status.mode);
     var c = status.counts;
     $("objects-left").textContent = String(c.objects_left);
     $("pushes").textContent = c.pushes_succeeded + " done of " + c.pushes_attempted + " begun";
@@ -68,6 +68,9 @@
       $("telemetry").textContent = "–";
     }
     $("elapsed").textContent = fixed(status.elapsed, 1) + " s (run clock " + fixed(status.run_time, 1) + " s)";
+    if (status.mode === "stopped" || status.mode === "ended") {
+      ["pause", "resume", "stop"].forEach(function (action) { $(action).disabled = true; });
+    }
     if (status.stop_acknowledged !== null) {
       $("control-note").textContent = "STOP " + (status.stop_acknowledged ? "acknowledged by the robot" : "sent; not acknowledged (the robot's watchdog stops it)");
     }

@@ -56,7 +56,7 @@ var TerracleanMap = (function () {
     var u = [Math.cos(push.direction), Math.sin(push.direction)], n = [-u[1], u[0]];
     var object = objects.filter(function (o) { return o.id === push.object; })[0];
     var c = object ? object.position : push.start;
-    var half = push.corridor_width / 2, L = push.corridor_length;
+    var corridor = push.corridor || {}, half = corridor.width / 2, L = corridor.length;
     var e = [c[0] + L * u[0], c[1] + L * u[1]];
     polygon(ctx, view, [[c[0] + half * n[0], c[1] + half * n[1]], [e[0] + half * n[0], e[1] + half * n[1]],
                         [e[0] - half * n[0], e[1] - half * n[1]], [c[0] - half * n[0], c[1] - half * n[1]]]);
