@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs everything terraclean needs on a fresh Debian 12 machine: the
-# system -dev packages (only those missing), a virtual environment in .venv,
+# system -dev packages and the headless browser the console's tests use (only
+# those missing), a virtual environment in .venv,
 # and the package itself with its test extras. Safe to run again.
 #
 #   bash scripts/setup.sh            # then: source .venv/bin/activate
@@ -15,6 +16,7 @@ apt_packages=(
   libeigen3-dev libbox2d-dev nlohmann-json3-dev libcli11-dev
   libopencv-dev libopencv-contrib-dev
   libgtest-dev libbenchmark-dev
+  chromium chromium-driver
 )
 
 missing=()
