@@ -182,8 +182,10 @@ TEST(ConsoleServer, ServesTheNewestFrameWithOverlaysAsJpeg) {
   EXPECT_NE(answer.find("X-Frame-Index: 7"), std::string::npos);
   const std::string jpeg = body_of(answer);
   const cv::Mat decoded = cv::imdecode(std::vector<std::uint8_t>(jpeg.begin(), jpeg.end()), cv::IMREAD_COLOR);
-  ASSERT_EQ(decoded.cols, size.width);
-  ASSERT_EQ(decoded.rows, size.height);
+  const int width = ConsoleConfig{}.frame_width;  // wider frames are scaled down to it
+  ASSERT_LT(width, size.width);
+  ASSERT_EQ(decoded.cols, width);
+  ASSERT_EQ(decoded.rows, size.height * width / size.width);
   // The corridor is drawn: some pixels are no longer the plain grey.
   cv::Mat difference;
   cv::absdiff(decoded, cv::Scalar(200, 200, 200), difference);
@@ -227,6 +229,12 @@ TEST(ConsoleServer, RefusesABadConfigAndAnAddressInUse) {
   EXPECT_THROW(ConsoleServer(bad, scene()), std::invalid_argument);
   bad = {};
   bad.status_rate = 0.0;
+  EXPECT_THROW(ConsoleServer(bad, scene()), std::invalid_argument);
+  bad = {};
+  bad.niceness = 20;
+  EXPECT_THROW(ConsoleServer(bad, scene()), std::invalid_argument);
+  bad = {};
+  bad.frame_width = 8;
   EXPECT_THROW(ConsoleServer(bad, scene()), std::invalid_argument);
   ConsoleServer first({}, scene());
   ConsoleConfig same;

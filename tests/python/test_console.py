@@ -110,7 +110,7 @@ def test_console_of_a_realtime_simulation(cli: str, browser: webdriver.Chrome, t
                          and s, 15)
         assert later["frameIndex"] > first["frameIndex"]
         frame = browser.find_element(By.ID, "frame")
-        assert browser.execute_script("return arguments[0].naturalWidth", frame) == 1280
+        assert browser.execute_script("return arguments[0].naturalWidth", frame) == 800   # 1280 scaled down
         shown, index = browser.execute_script(
             "return [document.getElementById('frame-index').textContent, window.consoleStats.frameIndex]")
         assert shown == str(index)

@@ -2,10 +2,14 @@
 
 #include "terraclean/console/console_server.hpp"
 
+#include <sys/resource.h>
 #include <sys/socket.h>
 #include <sys/time.h>
+#include <unistd.h>
 
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <algorithm>
 #include <stdexcept>
 
 #include "terraclean/console/access_token.hpp"
@@ -57,6 +61,13 @@ void set_send_timeout(int fd, int seconds) {
   ::setsockopt(fd, SOL_SOCKET, SO_SNDTIMEO, &timeout, sizeof timeout);
 }
 
+/// Lowers the calling thread's priority by `niceness` (Linux: per thread). Best effort.
+void be_nice(int niceness) {
+  if (niceness > 0) {
+    ::setpriority(PRIO_PROCESS, static_cast<id_t>(::gettid()), std::min(19, ::getpriority(PRIO_PROCESS, 0) + niceness));
+  }
+}
+
 std::int64_t now_ns() {
   return std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now().time_since_epoch()).count();
 }
@@ -97,6 +108,12 @@ ConsoleServer::ConsoleServer(const ConsoleConfig& config, nlohmann::ordered_json
   }
   if (!(config.frame_rate > 0.0)) {
     throw std::invalid_argument("console frame_rate must be > 0 Hz, got " + std::to_string(config.frame_rate));
+  }
+  if (config.frame_width < 16) {
+    throw std::invalid_argument("console frame_width must be >= 16 px, got " + std::to_string(config.frame_width));
+  }
+  if (config.niceness < 0 || config.niceness > 19) {
+    throw std::invalid_argument("console niceness must be 0..19, got " + std::to_string(config.niceness));
   }
   if (config.max_clients == 0) {
     throw std::invalid_argument("console max_clients must be >= 1, got 0");
@@ -193,6 +210,7 @@ std::optional<OperatorCommand> ConsoleServer::take_command() {
 }
 
 void ConsoleServer::accept_loop() {
+  be_nice(config_.niceness);  // threads started from here inherit it
   for (;;) {
     {
       std::lock_guard<std::mutex> lock(mutex_);
@@ -327,6 +345,12 @@ void ConsoleServer::serve_frame(int fd) {
     cv::Mat picture = frame->image.clone();
     if (calibration_) {
       draw_frame_overlay(picture, frame->detections, frame->push, *calibration_);
+    }
+    if (picture.cols > config_.frame_width) {
+      cv::Mat smaller;
+      const double scale = static_cast<double>(config_.frame_width) / picture.cols;
+      cv::resize(picture, smaller, cv::Size(), scale, scale, cv::INTER_AREA);
+      picture = smaller;
     }
     auto fresh = std::make_shared<Encoded>();
     fresh->generation = generation;

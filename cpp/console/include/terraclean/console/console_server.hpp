@@ -46,9 +46,14 @@ struct ConsoleConfig {
   /// JPEG quality of the frames served, 1..100.
   int jpeg_quality = 75;
   /// Most status messages a client gets per second [Hz], > 0.
-  double status_rate = 30.0;
+  double status_rate = 15.0;
   /// Most camera frames taken from the loop per second [Hz], > 0 (see wants_frame()).
-  double frame_rate = 15.0;
+  double frame_rate = 10.0;
+  /// Frames wider than this are scaled down to it before they are sent [px], >= 16.
+  int frame_width = 800;
+  /// The console's threads run this much nicer than the loop (setpriority), 0..19,
+  /// so that on a busy machine the loop gets the processor first.
+  int niceness = 10;
   /// Most connections served at once; more are answered 503.
   std::size_t max_clients = 16;
 };
