@@ -109,8 +109,7 @@ def test_console_of_a_realtime_simulation(cli: str, browser: webdriver.Chrome, t
         later = wait_for("newer frames", lambda: (s := page_stats(browser))["framesShown"] >= first["framesShown"] + 10
                          and s, 15)
         assert later["frameIndex"] > first["frameIndex"]
-        frame = browser.find_element(By.ID, "frame")
-        assert browser.execute_script("return arguments[0].naturalWidth", frame) == 800   # 1280 scaled down
+        assert later["frameSize"] == [800, 450]   # the camera's 1280 x 720, scaled down
         shown, index = browser.execute_script(
             "return [document.getElementById('frame-index').textContent, window.consoleStats.frameIndex]")
         assert shown == str(index)

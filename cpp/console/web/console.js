@@ -7,7 +7,7 @@
   var token = new URLSearchParams(window.location.search).get("token") || "";
   var scene = null, latest = null, frameLoading = false, shownFrame = -1;
   // What the page has done, for tests and the bench: frames shown and their latency [ms].
-  var stats = window.consoleStats = {statusMessages: 0, framesShown: 0, frameIndex: -1, latencies: [], events: 0};
+  var stats = window.consoleStats = {statusMessages: 0, framesShown: 0, frameIndex: -1, frameSize: null, latencies: [], events: 0};
 
   function $(id) { return document.getElementById(id); }
   function fixed(value, digits) { return value === null || value === undefined ? "–" : Number(value).toFixed(digits); }
@@ -37,6 +37,7 @@
       shownFrame = frame.index;
       stats.framesShown += 1;
       stats.frameIndex = frame.index;
+      stats.frameSize = [image.naturalWidth, image.naturalHeight];
       var latency = age + (performance.now() - received);
       stats.latencies.push(latency);
       if (stats.latencies.length > 1000) stats.latencies.shift();
