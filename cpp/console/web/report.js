@@ -33,6 +33,12 @@
     return {t: event.t, item: item};
   });
 
+  // A heading in degrees within [-180, 180): the simulator does not wrap it.
+  function headingDegrees(radians) {
+    var degrees = radians * 180 / Math.PI;
+    return ((degrees + 180) % 360 + 360) % 360 - 180;
+  }
+
   function indexAt(t) {
     var index = 0;
     while (index + 1 < samples.length && samples[index + 1].t <= t) index++;
@@ -59,7 +65,7 @@
     $("state").textContent = sample.state || "–";
     $("reason").textContent = sample.reason || "–";
     $("robot").textContent = sample.robot[0].toFixed(3) + ", " + sample.robot[1].toFixed(3) + " m, " +
-      (sample.robot[2] * 180 / Math.PI).toFixed(0) + "°" + (sample.lost ? " (lost)" : "");
+      headingDegrees(sample.robot[2]).toFixed(0) + "°" + (sample.lost ? " (lost)" : "");
     items.forEach(function (entry) { entry.item.style.opacity = entry.t <= sample.t + 1e-9 ? "1" : "0.4"; });
   }
 
