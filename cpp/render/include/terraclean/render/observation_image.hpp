@@ -1,7 +1,8 @@
 #pragma once
 /// Small top-down images of a scenario's state, for image observations
 /// (96 x 96 by default): the look of render_scenario() without labels,
-/// title or scale bar, drawn about twenty times faster.
+/// title or scale bar, drawn about ten times faster (12 us against 0.13 ms
+/// at 96 x 96).
 ///
 /// The territory, its line and the margin do not move during an episode:
 /// they are drawn once, for the scenario. Each image then copies them and
