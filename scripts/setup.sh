@@ -42,9 +42,15 @@ if [[ ! -x "$venv/bin/python" ]]; then
   "$python" -m venv "$venv"
 fi
 "$venv/bin/python" -m pip install --quiet --upgrade pip
+# The build's own requirements (pyproject.toml's build-system) go into the
+# environment, and the build uses them there, rather than in a fresh
+# temporary environment per install: pybind11's headers then keep their
+# path, so that a second install (test.sh after demo.sh) does not recompile
+# the bindings. CMake and Ninja are the system's.
+"$venv/bin/python" -m pip install --quiet "scikit-build-core>=0.10" "pybind11>=2.12"
 
 build_dir=${TERRACLEAN_BUILD_DIR:-build/release}
 echo "==> building and installing terraclean (C++ core, CLI, Python package) into $venv"
-"$venv/bin/python" -m pip install --quiet ".[test]" \
+"$venv/bin/python" -m pip install --quiet --no-build-isolation ".[test]" \
   -Cbuild-dir="$build_dir" ${TERRACLEAN_CMAKE_DEFINES:-}
 echo "==> ready: source $venv/bin/activate"
