@@ -50,8 +50,9 @@ from terraclean.vector import TerritoryCleaningVectorEnv
 ENV_ID = "terraclean/TerritoryCleaning-v0"
 
 
-def steps_per_second(env_id: str, steps: int, seed: int) -> float:
-    env = gymnasium.make(env_id)
+def steps_per_second(env_id: str, steps: int, seed: int, **kwargs) -> float:
+    """Steps per second of gymnasium.make(env_id, **kwargs), resetting as episodes end."""
+    env = gymnasium.make(env_id, **kwargs)
     env.reset(seed=seed)
     env.action_space.seed(seed)
     actions = [env.action_space.sample() for _ in range(steps)]
@@ -81,24 +82,9 @@ def vector_steps_per_second(envs: gymnasium.vector.VectorEnv, steps: int, seed: 
 
 def image_cost_ratio(steps: int, seed: int) -> float:
     """Seconds per step with image observations over seconds per step with vector ones."""
-    vector = steps_per_second_with(ENV_ID, steps, seed, observation="vector")
-    image = steps_per_second_with(ENV_ID, steps, seed, observation="image")
+    vector = steps_per_second(ENV_ID, steps, seed, observation="vector")
+    image = steps_per_second(ENV_ID, steps, seed, observation="image")
     return vector / image
-
-
-def steps_per_second_with(env_id: str, steps: int, seed: int, **kwargs) -> float:
-    env = gymnasium.make(env_id, **kwargs)
-    env.reset(seed=seed)
-    env.action_space.seed(seed)
-    actions = [env.action_space.sample() for _ in range(steps)]
-    began = time.perf_counter()
-    for action in actions:
-        _, _, terminated, truncated, _ = env.step(action)
-        if terminated or truncated:
-            env.reset()
-    elapsed = time.perf_counter() - began
-    env.close()
-    return steps / elapsed
 
 
 def mlp_policy(observation_size: int):
