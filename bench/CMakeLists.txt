@@ -17,7 +17,7 @@ target_link_libraries(bench_planning PRIVATE terraclean::planning benchmark::ben
 terraclean_target_defaults(bench_planning)
 
 add_executable(bench_behavior bench_behavior.cpp)
-target_link_libraries(bench_behavior PRIVATE terraclean::behavior benchmark::benchmark)
+target_link_libraries(bench_behavior PRIVATE terraclean::sim_loop benchmark::benchmark)
 terraclean_target_defaults(bench_behavior)
 
 add_executable(bench_sim bench_sim.cpp)

@@ -6,7 +6,7 @@
 
 #include <benchmark/benchmark.h>
 
-#include "terraclean/behavior/sim_link.hpp"
+#include "terraclean/sim_loop/simulate.hpp"
 #include "terraclean/scenario/json.hpp"
 
 namespace {
@@ -17,7 +17,7 @@ void BM_KegelringRun(benchmark::State& state) {
   const scenario::Scenario ring = scenario::load_scenario("kegelring");
   double simulated = 0.0;
   for (auto _ : state) {
-    const behavior::RunResult run = behavior::simulate(ring);
+    const behavior::RunResult run = sim_loop::simulate(ring);
     if (run.outcome != behavior::RunOutcome::cleared) {
       state.SkipWithError("the Kegelring run was not cleared");
       return;

@@ -18,7 +18,7 @@ add_executable(terraclean_cli
   control_command.cpp
   report_command.cpp)
 set_target_properties(terraclean_cli PROPERTIES OUTPUT_NAME terraclean)
-target_link_libraries(terraclean_cli PRIVATE terraclean::scenario terraclean::planning terraclean::behavior terraclean::render terraclean::vision terraclean::link terraclean::console opencv_videoio opencv_imgcodecs CLI11::CLI11)
+target_link_libraries(terraclean_cli PRIVATE terraclean::scenario terraclean::planning terraclean::behavior terraclean::perception terraclean::sim_loop terraclean::render terraclean::vision terraclean::link terraclean::console opencv_videoio opencv_imgcodecs CLI11::CLI11)
 target_compile_definitions(terraclean_cli PRIVATE TERRACLEAN_VERSION="${PROJECT_VERSION}")
 terraclean_target_defaults(terraclean_cli)
 

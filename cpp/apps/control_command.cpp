@@ -39,7 +39,7 @@
 #include "operator_console.hpp"
 #include "stop_signal.hpp"
 #include "terraclean/behavior/executive.hpp"
-#include "terraclean/behavior/vision_perception.hpp"
+#include "terraclean/perception/vision_perception.hpp"
 #include "terraclean/console/snapshot_of.hpp"
 #include "terraclean/link/counters_json.hpp"
 #include "terraclean/link/frame_grabber.hpp"
@@ -282,7 +282,7 @@ int run_control(const ControlArguments& args) {
         std::make_unique<vision::CaptureSource>(args.camera),
         std::chrono::milliseconds(static_cast<long>(std::lround(args.camera_timeout * 1000.0))));
     say("camera " + args.camera + " open");
-    behavior::VisionPerception perception(
+    perception::VisionPerception perception(
         loaded, *camera, std::move(calibration), [&](const vision::Frame& frame, const vision::Detections& seen) {
           log.write("frame", Clock::now(),
                     {{"index", frame.index}, {"frame_time", frame.time}, {"detections", vision::detections_to_json(seen)}});

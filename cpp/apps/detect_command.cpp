@@ -14,7 +14,7 @@
 
 #include "commands.hpp"
 #include "exit_codes.hpp"
-#include "terraclean/behavior/vision_perception.hpp"
+#include "terraclean/perception/vision_perception.hpp"
 #include "terraclean/render/top_down.hpp"
 #include "terraclean/scenario/file_io.hpp"
 #include "terraclean/scenario/json.hpp"
@@ -85,8 +85,8 @@ int run_detect(const DetectArguments& args) {
     throw std::invalid_argument("--marker-height must be within [0, 1) m, got " + std::to_string(args.marker_height));
   }
   vision::Detector detector(calibration,
-                            behavior::detector_config(robot, seen_scenario.line_width, args.marker_height));
-  vision::Tracker tracker(behavior::tracker_config(robot));
+                            perception::detector_config(robot, seen_scenario.line_width, args.marker_height));
+  vision::Tracker tracker(perception::tracker_config(robot));
 
   if (!args.image.empty()) {
     cv::Mat frame = cv::imread(args.image, cv::IMREAD_COLOR);

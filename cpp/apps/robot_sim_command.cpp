@@ -18,7 +18,7 @@
 #include "commands.hpp"
 #include "exit_codes.hpp"
 #include "stop_signal.hpp"
-#include "terraclean/behavior/sim_camera.hpp"
+#include "terraclean/sim_loop/sim_camera.hpp"
 #include "terraclean/link/camera_streamer.hpp"
 #include "terraclean/link/counters_json.hpp"
 #include "terraclean/link/link_url.hpp"
@@ -216,9 +216,9 @@ int run_robot_sim(const RobotSimArguments& args) {
   const std::string link_url = "udp://" + (address.host.empty() ? std::string("0.0.0.0") : address.host) + ":" +
                                std::to_string(udp->local_port());
 
-  behavior::SimCameraOptions camera_options;
+  sim_loop::SimCameraOptions camera_options;
   camera_options.tilt = args.camera_tilt * std::numbers::pi / 180.0;
-  const vision::PinholeCamera camera = behavior::framing_camera(loaded, camera_options);
+  const vision::PinholeCamera camera = sim_loop::framing_camera(loaded, camera_options);
   if (!args.calib_out.empty()) {
     vision::save_calibration(vision::Calibration::of(camera), args.calib_out);
   }
@@ -234,7 +234,7 @@ int run_robot_sim(const RobotSimArguments& args) {
     } catch (const link::LinkError& error) {
       throw std::invalid_argument(std::string("--camera-stream: ") + error.what());
     }
-    streamer->capture(behavior::scene_of(robot.simulator()));
+    streamer->capture(sim_loop::scene_of(robot.simulator()));
   }
 
   std::ofstream command_log;
@@ -294,7 +294,7 @@ int run_robot_sim(const RobotSimArguments& args) {
     }
     if (streamer && robot.time() + 1e-9 >= next_frame) {
       next_frame += 1.0 / args.camera_fps;
-      streamer->capture(behavior::scene_of(robot.simulator()));
+      streamer->capture(sim_loop::scene_of(robot.simulator()));
     }
     if (Clock::now() - deadline > std::chrono::milliseconds(250)) {
       // Far behind real time (the machine is busy): carry on from now rather than race.

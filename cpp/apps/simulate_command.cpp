@@ -17,7 +17,8 @@
 #include "operator_console.hpp"
 #include "terraclean/behavior/policy.hpp"
 #include "terraclean/behavior/run_json.hpp"
-#include "terraclean/behavior/sim_link.hpp"
+#include "terraclean/sim_loop/sim_perception.hpp"
+#include "terraclean/sim_loop/simulate.hpp"
 #include "terraclean/console/snapshot_of.hpp"
 #include "terraclean/render/run_picture.hpp"
 #include "terraclean/scenario/file_io.hpp"
@@ -132,7 +133,7 @@ class CameraRecorder {
 };
 
 int run_simulate(const SimulateArguments& args) {
-  behavior::SimulateOptions options;
+  sim_loop::SimulateOptions options;
   try {
     options.executive = behavior::policy_config(args.policy);
   } catch (const std::invalid_argument& error) {
@@ -142,7 +143,7 @@ int run_simulate(const SimulateArguments& args) {
   const scenario::Scenario loaded = scenario::load_scenario(args.scenario);
   options.seed = args.seed;
   if (args.perception == "vision") {
-    options.perception = behavior::PerceptionKind::vision;
+    options.perception = sim_loop::PerceptionKind::vision;
   } else if (args.perception != "truth") {
     throw std::invalid_argument("--perception must be truth or vision, got " + args.perception);
   }
@@ -171,12 +172,12 @@ int run_simulate(const SimulateArguments& args) {
   if (args.draw_detections && args.camera_video.empty()) {
     throw std::invalid_argument("--draw-detections needs --camera-video");
   }
-  if (!args.camera_video.empty() && options.perception != behavior::PerceptionKind::vision) {
+  if (!args.camera_video.empty() && options.perception != sim_loop::PerceptionKind::vision) {
     throw std::invalid_argument("--camera-video needs --perception vision");
   }
   std::unique_ptr<CameraRecorder> camera_video;
   if (!args.camera_video.empty()) {
-    camera_video = std::make_unique<CameraRecorder>(args.camera_video, behavior::framing_camera(loaded, options.camera),
+    camera_video = std::make_unique<CameraRecorder>(args.camera_video, sim_loop::framing_camera(loaded, options.camera),
                                                     args.draw_detections);
     options.frame_observer = [&](const vision::Frame& frame, const vision::Detections& detections) {
       camera_video->observe(frame, detections);
@@ -195,8 +196,8 @@ int run_simulate(const SimulateArguments& args) {
   std::unique_ptr<OperatorConsole> console;
   if (args.console.enabled()) {
     std::optional<vision::Calibration> calibration;
-    if (options.perception == behavior::PerceptionKind::vision) {
-      calibration = vision::Calibration::of(behavior::framing_camera(loaded, options.camera));
+    if (options.perception == sim_loop::PerceptionKind::vision) {
+      calibration = vision::Calibration::of(sim_loop::framing_camera(loaded, options.camera));
     }
     console = open_operator_console(args.console, loaded, std::move(calibration), began);
     std::cout << "simulate: console " << console->url() << '\n' << std::flush;
@@ -216,7 +217,7 @@ int run_simulate(const SimulateArguments& args) {
     options.executive_observer = [&](const behavior::Executive& executive, const sim::Simulator& simulator) {
       running = &executive;
       const auto publish = [&](console::RunMode mode) {
-        last_snapshot = console::snapshot_of(executive, behavior::SimPerception(simulator).observe());
+        last_snapshot = console::snapshot_of(executive, sim_loop::SimPerception(simulator).observe());
         if (last_detections) console::mark_detections(last_snapshot, *last_detections);
         last_snapshot.mode = mode;
         console->publish(last_snapshot, std::chrono::steady_clock::now());
@@ -267,7 +268,7 @@ int run_simulate(const SimulateArguments& args) {
     }
     return !stopped_by;
   };
-  const behavior::RunResult run = behavior::simulate(loaded, options);
+  const behavior::RunResult run = sim_loop::simulate(loaded, options);
   if (console) {
     console::Snapshot snapshot = last_snapshot;
     console::mark_run_end(snapshot, run, loaded);

@@ -15,7 +15,7 @@ pybind11_add_module(_core
   bind_vision.cpp
   bind_lens_calibration.cpp
   bind_link.cpp)
-target_link_libraries(_core PRIVATE terraclean::scenario terraclean::planning terraclean::behavior terraclean::env terraclean::render terraclean::vision terraclean::link opencv_imgcodecs opencv_imgproc)
+target_link_libraries(_core PRIVATE terraclean::scenario terraclean::planning terraclean::behavior terraclean::perception terraclean::sim_loop terraclean::env terraclean::render terraclean::vision terraclean::link opencv_imgcodecs opencv_imgproc)
 target_compile_definitions(_core PRIVATE TERRACLEAN_VERSION="${PROJECT_VERSION}")
 terraclean_target_defaults(_core)
 install(TARGETS _core LIBRARY DESTINATION terraclean)

@@ -13,7 +13,7 @@
 #include "json_convert.hpp"
 #include "terraclean/behavior/policy.hpp"
 #include "terraclean/behavior/run_json.hpp"
-#include "terraclean/behavior/sim_link.hpp"
+#include "terraclean/sim_loop/simulate.hpp"
 #include "terraclean/render/run_picture.hpp"
 
 namespace terraclean::bindings {
@@ -110,7 +110,7 @@ void bind_behavior(py::module_& m) {
       [](const scenario::Scenario& s, const std::string& policy, std::uint64_t seed, double odometry_noise,
          const std::string& perception, double camera_tilt, double camera_noise, double camera_fps,
          int camera_latency, int camera_jpeg, bool group_pushes, std::optional<std::size_t> contact_pushes) {
-        behavior::SimulateOptions options;
+        sim_loop::SimulateOptions options;
         try {
           options.executive = behavior::policy_config(policy);
         } catch (const std::invalid_argument& error) {
@@ -131,7 +131,7 @@ void bind_behavior(py::module_& m) {
         options.seed = seed;
         options.odometry_noise = odometry_noise;
         if (perception == "vision") {
-          options.perception = behavior::PerceptionKind::vision;
+          options.perception = sim_loop::PerceptionKind::vision;
         } else if (perception != "truth") {
           throw py::value_error("perception must be 'truth' or 'vision', got '" + perception + "'");
         }
@@ -160,7 +160,7 @@ void bind_behavior(py::module_& m) {
         SimulatedRun result{s, {}};
         {
           py::gil_scoped_release release;
-          result.run = behavior::simulate(result.scenario, options);
+          result.run = sim_loop::simulate(result.scenario, options);
         }
         return result;
       },

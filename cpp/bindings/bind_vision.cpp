@@ -14,8 +14,8 @@
 #include "bindings.hpp"
 #include "conversions.hpp"
 #include "json_convert.hpp"
-#include "terraclean/behavior/sim_camera.hpp"
-#include "terraclean/behavior/vision_perception.hpp"
+#include "terraclean/sim_loop/sim_camera.hpp"
+#include "terraclean/perception/vision_perception.hpp"
 #include "terraclean/vision/calibration.hpp"
 #include "terraclean/vision/camera.hpp"
 #include "terraclean/vision/camera_renderer.hpp"
@@ -136,10 +136,10 @@ void bind_vision(py::module_& m) {
       .def_static(
           "framing",
           [](const scenario::Scenario& s, double tilt, const std::optional<std::vector<double>>& distortion) {
-            behavior::SimCameraOptions options;
+            sim_loop::SimCameraOptions options;
             options.tilt = tilt;
             options.distortion = distortion_of(distortion);
-            return behavior::framing_camera(s, options);
+            return sim_loop::framing_camera(s, options);
           },
           "scenario"_a, py::kw_only(), "tilt"_a = 0.0, "distortion"_a = py::none(),
           "The camera `terraclean simulate --perception vision` uses: the whole territory and its line in view.")
@@ -154,7 +154,7 @@ void bind_vision(py::module_& m) {
       "render_camera",
       [](const scenario::Scenario& s, const std::optional<PinholeCamera>& camera, double noise, std::uint64_t seed,
          std::uint64_t frame) {
-        const PinholeCamera used = camera ? *camera : behavior::framing_camera(s);
+        const PinholeCamera used = camera ? *camera : sim_loop::framing_camera(s);
         const vision::CameraNoise options = noise_of(noise, seed);
         const cv::Mat bgr = without_gil([&] {
           return vision::CameraRenderer(s, used, options).render(vision::initial_scene(s), frame);
@@ -181,8 +181,8 @@ void bind_vision(py::module_& m) {
         const scenario::Scenario seen = s ? *s : scenario::Scenario{};
         const scenario::Robot& robot = seen.robot;
         const auto json = without_gil([&] {
-          vision::Detector detector(calibration, behavior::detector_config(robot, seen.line_width, marker_height));
-          vision::Tracker tracker(behavior::tracker_config(robot));
+          vision::Detector detector(calibration, perception::detector_config(robot, seen.line_width, marker_height));
+          vision::Tracker tracker(perception::tracker_config(robot));
           return vision::detections_to_json(tracker.update(detector.detect(bgr)));
         });
         return to_python(json);

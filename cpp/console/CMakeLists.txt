@@ -29,6 +29,6 @@ add_library(terraclean_console
   ${CMAKE_CURRENT_BINARY_DIR}/web_assets.cpp)
 add_library(terraclean::console ALIAS terraclean_console)
 target_include_directories(terraclean_console PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(terraclean_console PUBLIC terraclean::link terraclean::vision terraclean::planning
-  PRIVATE opencv_imgcodecs opencv_imgproc)
+target_link_libraries(terraclean_console PUBLIC terraclean::behavior terraclean::link terraclean::vision terraclean::planning
+  PRIVATE terraclean::sim_loop opencv_imgcodecs opencv_imgproc)
 terraclean_target_defaults(terraclean_console)

@@ -8,7 +8,7 @@ add_library(terraclean_env
   src/vector_env.cpp)
 add_library(terraclean::env ALIAS terraclean_env)
 target_include_directories(terraclean_env PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(terraclean_env PUBLIC terraclean::sim terraclean::scenario terraclean::behavior
+target_link_libraries(terraclean_env PUBLIC terraclean::sim terraclean::scenario terraclean::behavior terraclean::sim_loop
   PRIVATE terraclean::render)
 terraclean_target_defaults(terraclean_env)
 # TaskPool's worker threads.

@@ -21,5 +21,5 @@ target_link_libraries(terraclean_link PUBLIC terraclean::firmware)
 # The real-robot path: the executive's driver over the link, the simulated
 # robot running the firmware, and the MJPEG camera stream.
 find_package(Threads REQUIRED)
-target_link_libraries(terraclean_link PUBLIC terraclean::behavior Threads::Threads PRIVATE opencv_imgcodecs)
+target_link_libraries(terraclean_link PUBLIC terraclean::behavior terraclean::sim terraclean::vision Threads::Threads PRIVATE opencv_imgcodecs)
 terraclean_target_defaults(terraclean_link)

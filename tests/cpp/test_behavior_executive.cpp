@@ -7,13 +7,19 @@
 
 #include "scenario_fixtures.hpp"
 #include "terraclean/behavior/run_json.hpp"
-#include "terraclean/behavior/sim_link.hpp"
+#include "terraclean/sim_loop/sim_perception.hpp"
+#include "terraclean/sim_loop/simulate.hpp"
 #include "terraclean/planning/corridor.hpp"
 #include "terraclean/scenario/generator.hpp"
 #include "terraclean/scenario/json.hpp"
 
 namespace terraclean::behavior {
 namespace {
+
+using sim_loop::SimDriver;
+using sim_loop::SimPerception;
+using sim_loop::SimulateOptions;
+using sim_loop::simulate;
 
 using geometry::ConvexRegion;
 
@@ -140,6 +146,11 @@ TEST(Executive, StandsStillWhileThePoseIsLostThenCarriesOn) {
 
 namespace terraclean::behavior {
 namespace {
+
+using sim_loop::SimDriver;
+using sim_loop::SimPerception;
+using sim_loop::SimulateOptions;
+using sim_loop::simulate;
 
 TEST(Executive, SaysItsStateThePushUnderWayAndWhy) {
   const auto scenario =

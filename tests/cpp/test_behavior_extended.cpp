@@ -10,12 +10,17 @@
 #include "terraclean/behavior/policy.hpp"
 #include "terraclean/behavior/push_skill.hpp"
 #include "terraclean/behavior/run_json.hpp"
-#include "terraclean/behavior/sim_link.hpp"
+#include "terraclean/sim_loop/sim_perception.hpp"
+#include "terraclean/sim_loop/simulate.hpp"
 #include "terraclean/scenario/generator.hpp"
 #include "terraclean/scenario/json.hpp"
 
 namespace terraclean::behavior {
 namespace {
+
+using sim_loop::SimPerception;
+using sim_loop::SimulateOptions;
+using sim_loop::simulate;
 
 SimulateOptions policy(const std::string& name) {
   SimulateOptions options;

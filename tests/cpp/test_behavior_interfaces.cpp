@@ -5,11 +5,16 @@
 
 #include "scenario_fixtures.hpp"
 #include "terraclean/behavior/executive.hpp"
-#include "terraclean/behavior/sim_link.hpp"
+#include "terraclean/sim_loop/sim_perception.hpp"
+#include "terraclean/sim_loop/simulate.hpp"
 #include "terraclean/scenario/json.hpp"
 
 namespace terraclean::behavior {
 namespace {
+
+using sim_loop::SimDriver;
+using sim_loop::SimPerception;
+using sim_loop::simulate;
 
 using geometry::ConvexRegion;
 

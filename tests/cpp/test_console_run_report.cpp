@@ -7,7 +7,7 @@
 
 #include "scenario_fixtures.hpp"
 #include "terraclean/behavior/run_json.hpp"
-#include "terraclean/behavior/sim_link.hpp"
+#include "terraclean/sim_loop/simulate.hpp"
 #include "terraclean/console/report_sources.hpp"
 #include "terraclean/console/run_report.hpp"
 
@@ -27,7 +27,7 @@ std::size_t count(const std::string& text, const std::string& part) {
 
 TEST(RunReport, ReplaysASimulationIntoATimeline) {
   const scenario::Scenario scenario = two_cans();
-  const behavior::RunResult run = behavior::simulate(scenario);
+  const behavior::RunResult run = sim_loop::simulate(scenario);
   ASSERT_EQ(run.outcome, behavior::RunOutcome::cleared);
   const RunReport report = report_of_simulation(behavior::run_to_json(run), "run.json", scenario, 0, 10.0);
   EXPECT_EQ(report.source, "simulate");
@@ -51,7 +51,7 @@ TEST(RunReport, ReplaysASimulationIntoATimeline) {
 
 TEST(RunReport, RefusesARunTheReplayDoesNotGive) {
   const scenario::Scenario scenario = two_cans();
-  nlohmann::ordered_json run = behavior::run_to_json(behavior::simulate(scenario));
+  nlohmann::ordered_json run = behavior::run_to_json(sim_loop::simulate(scenario));
   run["sim_time"] = run["sim_time"].get<double>() + 1.0;
   try {
     report_of_simulation(run, "run.json", scenario, 0);
@@ -115,7 +115,7 @@ TEST(RunReport, NamesTheLineOfABadLog) {
 TEST(RunReport, HtmlIsSelfContainedAndItsDataCannotEndItsScript) {
   scenario::Scenario scenario = two_cans();
   scenario.name = "evil</script><script>alert(1)</script>";
-  const behavior::RunResult run = behavior::simulate(scenario);
+  const behavior::RunResult run = sim_loop::simulate(scenario);
   const std::string html = report_html(report_of_simulation(behavior::run_to_json(run), "run.json", scenario, 0));
   EXPECT_EQ(count(html, "</script"), 3u);  // the data's, map.js's and report.js's: nothing in the data closes one
   EXPECT_NE(html.find(R"(evil<\/script>)"), std::string::npos);

@@ -8,7 +8,7 @@
 #include <set>
 
 #include "env_fixtures.hpp"
-#include "terraclean/behavior/sim_link.hpp"
+#include "terraclean/sim_loop/simulate.hpp"
 #include "terraclean/env/env.hpp"
 #include "terraclean/scenario/generator.hpp"
 #include "terraclean/scenario/json.hpp"
@@ -155,9 +155,9 @@ TEST(EnvMacro, ThePrimitiveMacroEpisodeIsTheExecutivesRun) {
   int cleared = 0;
   for (std::uint64_t seed = 0; seed < 16; ++seed) {
     const scenario::Scenario layout = random_kegelring(seed);
-    behavior::SimulateOptions options;
+    sim_loop::SimulateOptions options;
     options.seed = seed;
-    const behavior::RunResult run = behavior::simulate(layout, options);
+    const behavior::RunResult run = sim_loop::simulate(layout, options);
     Env env({{layout}, std::nullopt}, config);
     env.reset(seed);
     StepResult result;

@@ -8,7 +8,7 @@
 #include <chrono>
 #include <thread>
 
-#include "terraclean/behavior/sim_camera.hpp"
+#include "terraclean/sim_loop/sim_camera.hpp"
 #include "terraclean/scenario/json.hpp"
 #include "terraclean/sim/simulator.hpp"
 
@@ -28,19 +28,19 @@ bool eventually(const Done& done) {
 TEST(LinkCameraStreamer, RendersAndPublishesWhatItIsHanded) {
   const scenario::Scenario ring = scenario::load_scenario("kegelring");
   const sim::Simulator simulator(ring);
-  CameraStreamer streamer(ring, behavior::framing_camera(ring), vision::CameraNoise::moderate(), {});
+  CameraStreamer streamer(ring, sim_loop::framing_camera(ring), vision::CameraNoise::moderate(), {});
   EXPECT_NE(streamer.url().find("/stream.mjpg"), std::string::npos);
   EXPECT_EQ(streamer.rendered(), 0u);  // nothing handed, nothing drawn
-  streamer.capture(behavior::scene_of(simulator));
+  streamer.capture(sim_loop::scene_of(simulator));
   ASSERT_TRUE(eventually([&] { return streamer.stats().frames_published == 1; }));
   EXPECT_EQ(streamer.rendered(), 1u);
   for (int k = 0; k < 5; ++k) {
-    streamer.capture(behavior::scene_of(simulator));
+    streamer.capture(sim_loop::scene_of(simulator));
   }
   // At least the newest is drawn; scenes handed faster than drawn are skipped.
   ASSERT_TRUE(eventually([&] { return streamer.stats().frames_published >= 2; }));
   EXPECT_LE(streamer.rendered(), 6u);
-  streamer.capture(behavior::scene_of(simulator));  // still pending when the streamer goes: it joins all the same
+  streamer.capture(sim_loop::scene_of(simulator));  // still pending when the streamer goes: it joins all the same
 }
 
 }  // namespace

@@ -6,7 +6,8 @@
 #include <stdexcept>
 
 #include "terraclean/behavior/policy.hpp"
-#include "terraclean/behavior/sim_link.hpp"
+#include "terraclean/sim_loop/sim_perception.hpp"
+#include "terraclean/sim_loop/simulate.hpp"
 #include "terraclean/console/report_sources.hpp"
 #include "terraclean/console/snapshot_of.hpp"
 #include "terraclean/scenario/json.hpp"
@@ -33,7 +34,7 @@ RunReport report_of_simulation(const nlohmann::ordered_json& run, const std::str
     throw std::invalid_argument(path + ": /format: must be terraclean-run, got " + run["format"].dump());
   }
   const std::string policy = field<std::string>(run, path, "/policy"_json_pointer);
-  behavior::SimulateOptions options;
+  sim_loop::SimulateOptions options;
   try {
     options.executive = behavior::policy_config(policy);
   } catch (const std::invalid_argument& error) {
@@ -49,7 +50,7 @@ RunReport report_of_simulation(const nlohmann::ordered_json& run, const std::str
   EventTracker tracker;
   double next_sample = 0.0;
   options.executive_observer = [&](const behavior::Executive& executive, const sim::Simulator& simulator) {
-    Snapshot snapshot = snapshot_of(executive, behavior::SimPerception(simulator).observe());
+    Snapshot snapshot = snapshot_of(executive, sim_loop::SimPerception(simulator).observe());
     snapshot.elapsed = snapshot.run_time;
     for (ConsoleEvent& event : tracker.update(snapshot)) report.events.push_back(std::move(event));
     if (snapshot.run_time + 1e-9 >= next_sample) {
@@ -57,7 +58,7 @@ RunReport report_of_simulation(const nlohmann::ordered_json& run, const std::str
       report.samples.push_back(std::move(snapshot));
     }
   };
-  const behavior::RunResult replay = behavior::simulate(scenario, options);
+  const behavior::RunResult replay = sim_loop::simulate(scenario, options);
 
   // The replay must be the run of the file.
   const auto differs = [&](const std::string& key, const std::string& file_value, const std::string& replay_value) {

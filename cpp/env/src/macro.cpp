@@ -9,7 +9,8 @@
 #include <stdexcept>
 
 #include "terraclean/behavior/push_skill.hpp"
-#include "terraclean/behavior/sim_link.hpp"
+#include "terraclean/sim_loop/sim_perception.hpp"
+#include "terraclean/sim_loop/simulate.hpp"
 #include "terraclean/planning/naive_push.hpp"
 #include "terraclean/render/run_picture.hpp"
 
@@ -195,7 +196,7 @@ void Env::recover(StepResult& result, double& outside_time) {
   const double speed = config_.executive.control.back_off_speed;
   const int steps = std::max(1, static_cast<int>(std::lround(kRecoverTime / simulator_->time_step())));
   while (recoveries_ < kRecoveries && simulator_->time() < scenario_->time_limit - 1e-9 &&
-         !behavior::valid_start(*scenario_, behavior::SimPerception(*simulator_).observe())) {
+         !behavior::valid_start(*scenario_, sim_loop::SimPerception(*simulator_).observe())) {
     ++recoveries_;
     for (int k = 0; k < steps; ++k) {
       physics_step({-speed, -speed}, result, outside_time);
@@ -257,7 +258,7 @@ StepResult Env::step_macro(std::size_t action) {
     ++pushes_attempted_;
     contacts_ += contact ? 1 : 0;
     behavior::PushSkill skill(scenario_->robot, config_.executive.skill());
-    behavior::SimPerception perception(*simulator_);
+    sim_loop::SimPerception perception(*simulator_);
     behavior::WorldView view = perception.observe();
     skill.start(*push, view, contact);
     for (;;) {

@@ -1,4 +1,5 @@
 #include "terraclean/env/primitive_controller.hpp"
+#include "terraclean/sim_loop/sim_perception.hpp"
 
 #include <algorithm>
 #include <stdexcept>
@@ -13,7 +14,7 @@ PrimitiveController& PrimitiveController::operator=(PrimitiveController&&) noexc
 
 void PrimitiveController::reset(const Env& env) {
   executive_ = std::make_unique<behavior::Executive>(env.scenario(), config_);
-  perception_ = std::make_unique<behavior::SimPerception>(env.simulator());
+  perception_ = std::make_unique<sim_loop::SimPerception>(env.simulator());
   executive_->begin(perception_->observe());
 }
 

@@ -128,7 +128,7 @@ Soundness check_values(const Scenario& scenario, const ReadParts& read, Checker&
   check.positive("/robot/mass", robot.mass);
   const bool marker_sound = check.positive("/robot/marker_size", robot.marker_size);
   // How far below the camera it must stay depends on the camera: the
-  // synthetic camera checks that (behavior::simulate, CameraRenderer).
+  // synthetic camera checks that (sim_loop::simulate, CameraRenderer).
   check.non_negative("/robot/marker_height", robot.marker_height);
   if (robot_sound && read.robot) {
     const double circumradius = robot.circumradius();

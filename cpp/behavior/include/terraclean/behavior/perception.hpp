@@ -1,6 +1,7 @@
 #pragma once
 /// What the executive sees: the world interface of the sense-plan-act loop.
-/// Simulator ground truth (sim_link.hpp) or the camera (vision_perception.hpp).
+/// Simulator ground truth (terraclean/sim_loop/sim_perception.hpp) or the
+/// camera (terraclean/perception/vision_perception.hpp).
 
 #include <vector>
 

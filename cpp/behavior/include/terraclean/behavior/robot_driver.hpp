@@ -1,7 +1,7 @@
 #pragma once
 /// How the executive moves the robot: the robot interface of the
-/// sense-plan-act loop. The simulated robot now (sim_link.hpp), a radio link
-/// to the real robot later.
+/// sense-plan-act loop: the simulated robot (terraclean/sim_loop/sim_driver.hpp)
+/// or the real one over the radio link (terraclean/link/link_robot_driver.hpp).
 
 #include "terraclean/control/differential_drive.hpp"
 

@@ -7,7 +7,8 @@
 #include <memory>
 
 #include "terraclean/behavior/executive.hpp"
-#include "terraclean/behavior/sim_link.hpp"
+#include "terraclean/sim_loop/sim_perception.hpp"
+#include "terraclean/sim_loop/simulate.hpp"
 #include "terraclean/env/env.hpp"
 
 namespace terraclean::env {
@@ -32,7 +33,7 @@ class PrimitiveController {
  private:
   behavior::ExecutiveConfig config_;
   std::unique_ptr<behavior::Executive> executive_;
-  std::unique_ptr<behavior::SimPerception> perception_;
+  std::unique_ptr<sim_loop::SimPerception> perception_;
 };
 
 }  // namespace terraclean::env

@@ -1,7 +1,7 @@
 #pragma once
 /// The executive's Perception from camera frames: detect, track, and hand the
 /// loop the robot's pose and the objects with stable ids. The same class
-/// serves the synthetic camera in the simulator (sim_camera.hpp) and any
+/// serves the synthetic camera in the simulator (terraclean/sim_loop/sim_camera.hpp) and any
 /// cv::VideoCapture source on a real setup.
 
 #include <cstdint>
@@ -15,7 +15,7 @@
 #include "terraclean/vision/frame_source.hpp"
 #include "terraclean/vision/tracker.hpp"
 
-namespace terraclean::behavior {
+namespace terraclean::perception {
 
 /// The detector's settings for `robot` (its marker size and body), a
 /// boundary line `line_width` wide and a marker `marker_height` above the
@@ -31,7 +31,7 @@ vision::TrackerConfig tracker_config(const scenario::Robot& robot);
 /// Called with every frame and what was made of it, e.g. to record video.
 using FrameObserver = std::function<void(const vision::Frame& frame, const vision::Detections& detections)>;
 
-class VisionPerception final : public Perception {
+class VisionPerception final : public behavior::Perception {
  public:
   /// `scenario` gives the territory the loop plans in and the robot's shape;
   /// it and `camera` must outlive the perception.
@@ -47,7 +47,7 @@ class VisionPerception final : public Perception {
   /// 3 frames or was missed in the last one. Until the marker is first seen, after more than 3 frames
   /// without it, or once the camera is lost, `robot_lost` is set and `robot`
   /// is the last pose known (the scenario's at first).
-  WorldView observe() override;
+  behavior::WorldView observe() override;
 
   /// The tracked detections of the last frame.
   const vision::Detections& detections() const { return tracker_.current(); }
@@ -70,4 +70,4 @@ class VisionPerception final : public Perception {
   double outside_since_ = -1.0;
 };
 
-}  // namespace terraclean::behavior
+}  // namespace terraclean::perception

@@ -1,8 +1,8 @@
-#include "terraclean/behavior/vision_perception.hpp"
+#include "terraclean/perception/vision_perception.hpp"
 
 #include "terraclean/geometry/separation.hpp"
 
-namespace terraclean::behavior {
+namespace terraclean::perception {
 
 namespace {
 
@@ -52,8 +52,8 @@ VisionPerception::VisionPerception(const scenario::Scenario& scenario, vision::F
       tracker_(tracker_config(scenario.robot)),
       observer_(std::move(observer)) {}
 
-WorldView VisionPerception::observe() {
-  WorldView view;
+behavior::WorldView VisionPerception::observe() {
+  behavior::WorldView view;
   std::optional<vision::Frame> frame = camera_lost_ ? std::nullopt : camera_.next();
   if (frame && last_index_ && frame->index == *last_index_) {
     // No new frame since the last look: the view stays what it was.
@@ -93,4 +93,4 @@ WorldView VisionPerception::observe() {
   return view;
 }
 
-}  // namespace terraclean::behavior
+}  // namespace terraclean::perception

@@ -1,4 +1,4 @@
-#include "terraclean/behavior/sim_camera.hpp"
+#include "terraclean/sim_loop/sim_camera.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-namespace terraclean::behavior {
+namespace terraclean::sim_loop {
 
 using geometry::Vec2;
 
@@ -129,4 +129,4 @@ std::optional<vision::Frame> SimCamera::next() {
   return delivered_;
 }
 
-}  // namespace terraclean::behavior
+}  // namespace terraclean::sim_loop

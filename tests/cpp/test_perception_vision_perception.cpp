@@ -9,13 +9,17 @@
 
 #include "terraclean/behavior/policy.hpp"
 #include "terraclean/behavior/run_json.hpp"
-#include "terraclean/behavior/sim_camera.hpp"
-#include "terraclean/behavior/sim_link.hpp"
-#include "terraclean/behavior/vision_perception.hpp"
+#include "terraclean/sim_loop/sim_camera.hpp"
+#include "terraclean/sim_loop/sim_perception.hpp"
+#include "terraclean/sim_loop/simulate.hpp"
+#include "terraclean/perception/vision_perception.hpp"
 #include "terraclean/scenario/json.hpp"
 
-namespace terraclean::behavior {
+namespace terraclean::perception {
 namespace {
+
+using namespace behavior;
+using namespace sim_loop;
 
 /// A camera that delivers `frames` frames of the simulator, then none.
 class FailingCamera final : public vision::FrameSource {
@@ -126,4 +130,4 @@ TEST(VisionPerception, TouchingCansAreSeenAsTwo) {
 }
 
 }  // namespace
-}  // namespace terraclean::behavior
+}  // namespace terraclean::perception

@@ -1,36 +1,15 @@
-#include "terraclean/behavior/sim_link.hpp"
+#include "terraclean/sim_loop/simulate.hpp"
 
 #include <chrono>
 #include <sstream>
 #include <stdexcept>
 #include <string>
 
-namespace terraclean::behavior {
+#include "terraclean/sim_loop/sim_perception.hpp"
 
-WorldView SimPerception::observe() {
-  WorldView view;
-  view.time = simulator_.time();
-  view.robot = simulator_.robot().pose;
-  const auto& objects = simulator_.scenario().objects;
-  const auto& states = simulator_.objects();
-  for (std::size_t i = 0; i < states.size(); ++i) {
-    scenario::Object seen = objects[i];
-    seen.position = states[i].position;
-    seen.angle = states[i].angle;
-    (states[i].removed ? view.gone : view.objects).push_back(seen);
-  }
-  if (simulator_.robot_outside()) {
-    if (outside_since_ < 0.0) {
-      outside_since_ = view.time;
-    }
-    view.outside_for = view.time - outside_since_;
-  } else {
-    outside_since_ = -1.0;
-  }
-  return view;
-}
+namespace terraclean::sim_loop {
 
-RunResult simulate(const scenario::Scenario& scenario, const SimulateOptions& options) {
+behavior::RunResult simulate(const scenario::Scenario& scenario, const SimulateOptions& options) {
   const auto began = std::chrono::steady_clock::now();
   if (options.perception == PerceptionKind::vision) {
     options.camera.validate();
@@ -46,7 +25,7 @@ RunResult simulate(const scenario::Scenario& scenario, const SimulateOptions& op
   sim_options.seed = options.seed;
   sim_options.odometry_noise = options.odometry_noise;
   sim::Simulator simulator(scenario, sim_options);
-  Executive executive(scenario, options.executive);
+  behavior::Executive executive(scenario, options.executive);
   StepObserver step_observer = options.observer;
   if (options.executive_observer) {
     step_observer = [&](const sim::Simulator& stepped) {
@@ -57,14 +36,14 @@ RunResult simulate(const scenario::Scenario& scenario, const SimulateOptions& op
     };
   }
   SimDriver driver(simulator, step_observer);
-  RunResult result;
+  behavior::RunResult result;
   if (options.perception == PerceptionKind::vision) {
     const vision::PinholeCamera camera = framing_camera(scenario, options.camera);
     vision::CameraNoise noise = options.camera.noise;
     noise.seed = options.seed;
     SimCamera frames(simulator, camera, noise, options.camera);
     // The detector places the marker at the height the camera sees it at.
-    VisionPerception perception(scenario, frames, vision::Calibration::of(camera), options.frame_observer,
+    perception::VisionPerception perception(scenario, frames, vision::Calibration::of(camera), options.frame_observer,
                                 scenario.robot.marker_height);
     result = executive.run(perception, driver, options.progress);
     // The executive's clock is the last frame's; the run ends now.
@@ -83,4 +62,4 @@ RunResult simulate(const scenario::Scenario& scenario, const SimulateOptions& op
   return result;
 }
 
-}  // namespace terraclean::behavior
+}  // namespace terraclean::sim_loop

@@ -14,14 +14,17 @@
 
 #include "terraclean/behavior/policy.hpp"
 #include "terraclean/behavior/run_json.hpp"
-#include "terraclean/behavior/sim_camera.hpp"
-#include "terraclean/behavior/sim_link.hpp"
-#include "terraclean/behavior/vision_perception.hpp"
+#include "terraclean/sim_loop/sim_camera.hpp"
+#include "terraclean/sim_loop/simulate.hpp"
+#include "terraclean/perception/vision_perception.hpp"
 #include "terraclean/scenario/json.hpp"
 #include "terraclean/vision/detector.hpp"
 
-namespace terraclean::behavior {
+namespace terraclean::sim_loop {
 namespace {
+
+using namespace behavior;
+using namespace perception;
 
 /// The Kegelring with the robot moved off the camera's axis, where a raised
 /// marker is seen farthest from where it is.
@@ -245,4 +248,4 @@ TEST(CameraRealism, ACanPushedAgainstAnotherIsClearedFromPixels) {
 }
 
 }  // namespace
-}  // namespace terraclean::behavior
+}  // namespace terraclean::sim_loop

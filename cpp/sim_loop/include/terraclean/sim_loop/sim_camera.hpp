@@ -13,7 +13,7 @@
 #include "terraclean/vision/camera_renderer.hpp"
 #include "terraclean/vision/frame_source.hpp"
 
-namespace terraclean::behavior {
+namespace terraclean::sim_loop {
 
 /// How the simulated camera looks at the territory, and what its frames go
 /// through before the executive sees them. The defaults are the realistic
@@ -84,4 +84,4 @@ class SimCamera final : public vision::FrameSource {
   std::optional<vision::Frame> delivered_;
 };
 
-}  // namespace terraclean::behavior
+}  // namespace terraclean::sim_loop
