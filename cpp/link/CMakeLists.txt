@@ -13,6 +13,7 @@ add_library(terraclean_link
   src/robot_simulator.cpp
   src/signing_key_file.cpp
   src/tcp_listener.cpp
+  src/connection_server.cpp
   src/mjpeg_server.cpp
   src/frame_grabber.cpp)
 add_library(terraclean::link ALIAS terraclean_link)

@@ -83,13 +83,6 @@ const char* to_string(OperatorAction action) {
   return "stop";
 }
 
-struct ConsoleServer::Client {
-  link::FileDescriptor socket;
-  std::string address;
-  std::thread thread;
-  bool finished = false;  ///< Guarded by the server's mutex.
-};
-
 struct ConsoleServer::Encoded {
   std::uint64_t generation = 0;
   std::uint64_t index = 0;
@@ -121,9 +114,11 @@ ConsoleServer::ConsoleServer(const ConsoleConfig& config, nlohmann::ordered_json
   scene_message_ = sse(nlohmann::ordered_json{{"type", "scene"}, {"scenario", std::move(scene)},
                                               {"camera", calibration_.has_value()}}
                            .dump());
-  listener_ = link::listen_tcp(config.host, config.port, "console");
-  port_ = link::bound_port(listener_);
-  acceptor_ = std::thread([this] { accept_loop(); });
+  connections_ = std::make_unique<link::ConnectionServer>(
+      link::listen_tcp(config.host, config.port, "console"), "console",
+      [this](const link::Connection& connection) { serve(connection); },
+      [this](const link::Connection& connection, std::size_t open) { return admit(connection, open); },
+      [niceness = config.niceness] { be_nice(niceness); });  // the client threads inherit it
 }
 
 ConsoleServer::~ConsoleServer() {
@@ -131,31 +126,18 @@ ConsoleServer::~ConsoleServer() {
     std::lock_guard<std::mutex> lock(mutex_);
     stopping_ = true;
   }
-  snapshots_.close();
+  snapshots_.close();  // wakes the streams waiting for news
   frames_.close();
-  if (acceptor_.joinable()) {
-    acceptor_.join();
-  }
-  std::vector<std::shared_ptr<Client>> clients;
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    clients = clients_;
-    for (const auto& client : clients) {
-      ::shutdown(client->socket.get(), SHUT_RDWR);  // unblocks a send to a client that stopped reading
-    }
-  }
-  for (const auto& client : clients) {
-    if (client->thread.joinable()) {
-      client->thread.join();
-    }
-  }
+  connections_->stop();
 }
+
+std::uint16_t ConsoleServer::port() const { return connections_->port(); }
 
 std::string ConsoleServer::view_url() const {
   const std::string host = config_.host.empty() || config_.host == "0.0.0.0" || config_.host == "::"
                                ? "127.0.0.1"
                                : config_.host;
-  return "http://" + link::endpoint(host, port_) + "/";
+  return "http://" + link::endpoint(host, port()) + "/";
 }
 
 std::string ConsoleServer::url() const { return view_url() + "?token=" + token_; }
@@ -209,52 +191,14 @@ std::optional<OperatorCommand> ConsoleServer::take_command() {
   return command;
 }
 
-void ConsoleServer::accept_loop() {
-  be_nice(config_.niceness);  // threads started from here inherit it
-  for (;;) {
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      if (stopping_) {
-        return;
-      }
-      for (auto it = clients_.begin(); it != clients_.end();) {
-        if ((*it)->finished) {
-          (*it)->thread.join();
-          it = clients_.erase(it);
-        } else {
-          ++it;
-        }
-      }
-    }
-    bool readable = false;
-    try {
-      readable = link::wait_ready(listener_.get(), 100, false, "console");
-    } catch (const link::LinkError&) {
-      return;
-    }
-    if (!readable) {
-      continue;
-    }
-    auto client = std::make_shared<Client>();
-    client->socket = link::accept_client(listener_, &client->address);
-    if (!client->socket.valid()) {
-      continue;  // the client gave up already, or a transient error
-    }
-    set_send_timeout(client->socket.get(), kSendTimeoutSeconds);
-    std::lock_guard<std::mutex> lock(mutex_);
-    if (stopping_) {
-      return;
-    }
-    if (clients_.size() >= config_.max_clients) {
-      const std::string body = "busy: at most " + std::to_string(config_.max_clients) + " connections\n";
-      link::send_text(client->socket.get(), head_of(503, "text/plain; charset=utf-8", body.size()) + body);
-      ++stats_.requests;
-      ++stats_.refused;
-      continue;
-    }
-    clients_.push_back(client);
-    client->thread = std::thread([this, client] { serve(client); });
+bool ConsoleServer::admit(const link::Connection& connection, std::size_t open) {
+  set_send_timeout(connection.socket.get(), kSendTimeoutSeconds);
+  if (open < config_.max_clients) {
+    return true;
   }
+  const std::string body = "busy: at most " + std::to_string(config_.max_clients) + " connections\n";
+  respond(connection.socket.get(), 503, "text/plain; charset=utf-8", body);
+  return false;
 }
 
 void ConsoleServer::respond(int fd, int status, const std::string& type, const std::string& body) {
@@ -270,8 +214,8 @@ void ConsoleServer::refuse(int fd, int status, const std::string& text) {
   respond(fd, status, "application/json", nlohmann::ordered_json{{"error", text}}.dump() + "\n");
 }
 
-void ConsoleServer::serve(const std::shared_ptr<Client>& client) {
-  const int fd = client->socket.get();
+void ConsoleServer::serve(const link::Connection& connection) {
+  const int fd = connection.socket.get();
   const std::string head = link::read_request_head(fd, kMaxRequest, kRequestTimeoutMs);
   try {
     if (head.size() >= kMaxRequest && head.find("\r\n\r\n") == std::string::npos) {
@@ -296,10 +240,10 @@ void ConsoleServer::serve(const std::shared_ptr<Client>& client) {
           } else {
             {
               std::lock_guard<std::mutex> lock(mutex_);
-              commands_.push_back({*action, client->address});
+              commands_.push_back({*action, connection.peer});
             }
             respond(fd, 202, "application/json",
-                    nlohmann::ordered_json{{"action", to_string(*action)}, {"accepted", true}, {"client", client->address}}
+                    nlohmann::ordered_json{{"action", to_string(*action)}, {"accepted", true}, {"client", connection.peer}}
                             .dump() + "\n");
           }
         }
@@ -326,8 +270,6 @@ void ConsoleServer::serve(const std::shared_ptr<Client>& client) {
     refuse(fd, 400, error.what());
   }
   ::shutdown(fd, SHUT_WR);
-  std::lock_guard<std::mutex> lock(mutex_);
-  client->finished = true;
 }
 
 void ConsoleServer::serve_frame(int fd) {

@@ -11,7 +11,6 @@
 #include <stdexcept>
 #include <string_view>
 
-#include "terraclean/link/link.hpp"
 #include "terraclean/link/tcp_listener.hpp"
 
 namespace terraclean::link {
@@ -39,53 +38,29 @@ std::string request_path(std::string_view head) {
 
 }  // namespace
 
-struct MjpegServer::Client {
-  FileDescriptor socket;
-  std::thread thread;
-  bool finished = false;  ///< Guarded by the server's mutex.
-};
-
 MjpegServer::MjpegServer(const MjpegServerConfig& config) : config_(config) {
   if (config.jpeg_quality < 1 || config.jpeg_quality > 100) {
     throw std::invalid_argument("JPEG quality must be 1..100, got " + std::to_string(config.jpeg_quality));
   }
-  listener_ = listen_tcp(config.host, config.port, "MJPEG server");
-  port_ = bound_port(listener_);
-  acceptor_ = std::thread([this] { accept_loop(); });
+  connections_ = std::make_unique<ConnectionServer>(listen_tcp(config.host, config.port, "MJPEG server"),
+                                                    "MJPEG server",
+                                                    [this](const Connection& connection) { serve(connection); });
 }
 
 MjpegServer::~MjpegServer() {
-  std::vector<std::shared_ptr<Client>> clients;
   {
     std::lock_guard<std::mutex> lock(mutex_);
     stopping_ = true;
-    clients = clients_;
-    for (const auto& client : clients) {
-      ::shutdown(client->socket.get(), SHUT_RDWR);  // unblocks a send to a client that stopped reading
-    }
   }
-  frame_ready_.notify_all();
-  if (acceptor_.joinable()) {
-    acceptor_.join();
-  }
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    clients = clients_;  // the acceptor may have added one before it saw the flag
-    for (const auto& client : clients) {
-      ::shutdown(client->socket.get(), SHUT_RDWR);
-    }
-  }
-  frame_ready_.notify_all();
-  for (const auto& client : clients) {
-    if (client->thread.joinable()) {
-      client->thread.join();
-    }
-  }
+  frame_ready_.notify_all();  // wakes the streams waiting for a frame
+  connections_->stop();
 }
+
+std::uint16_t MjpegServer::port() const { return connections_->port(); }
 
 std::string MjpegServer::url() const {
   const std::string host = config_.host.empty() ? "127.0.0.1" : config_.host;
-  return "http://" + endpoint(host, port_) + "/stream.mjpg";
+  return "http://" + endpoint(host, port()) + "/stream.mjpg";
 }
 
 MjpegStats MjpegServer::stats() const {
@@ -113,54 +88,9 @@ void MjpegServer::publish_jpeg(std::vector<std::uint8_t> jpeg) {
   frame_ready_.notify_all();
 }
 
-void MjpegServer::accept_loop() {
-  for (;;) {
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      if (stopping_) {
-        return;
-      }
-      // Join the threads of clients that have gone.
-      for (auto it = clients_.begin(); it != clients_.end();) {
-        if ((*it)->finished) {
-          (*it)->thread.join();
-          it = clients_.erase(it);
-        } else {
-          ++it;
-        }
-      }
-    }
-    bool readable = false;
-    try {
-      readable = wait_ready(listener_.get(), 100, false, "MJPEG server");
-    } catch (const LinkError&) {
-      return;
-    }
-    if (!readable) {
-      continue;
-    }
-    FileDescriptor socket = accept_client(listener_);
-    if (!socket.valid()) {
-      continue;  // the client gave up already, or a transient error
-    }
-    auto client = std::make_shared<Client>();
-    client->socket = std::move(socket);
-    std::lock_guard<std::mutex> lock(mutex_);
-    if (stopping_) {
-      return;
-    }
-    clients_.push_back(client);
-    client->thread = std::thread([this, client] { serve(client); });
-  }
-}
-
-void MjpegServer::serve(const std::shared_ptr<Client>& client) {
-  const int fd = client->socket.get();
+void MjpegServer::serve(const Connection& connection) {
+  const int fd = connection.socket.get();
   const std::string path = request_path(read_request_head(fd, kMaxRequest, kRequestTimeoutMs));
-  const auto finish = [&] {
-    std::lock_guard<std::mutex> lock(mutex_);
-    client->finished = true;
-  };
   if (path == "/snapshot.jpg") {
     std::shared_ptr<const std::vector<std::uint8_t>> frame;
     {
@@ -177,14 +107,12 @@ void MjpegServer::serve(const std::shared_ptr<Client>& client) {
       send_text(fd, "HTTP/1.0 503 Service Unavailable\r\nConnection: close\r\nContent-Length: 0\r\n\r\n");
     }
     ::shutdown(fd, SHUT_WR);
-    finish();
     return;
   }
   if (path != "/stream.mjpg" && path != "/") {
     send_text(fd, "HTTP/1.0 404 Not Found\r\nConnection: close\r\nContent-Type: text/plain\r\n\r\n"
                   "not found: the stream is /stream.mjpg, a single frame /snapshot.jpg\n");
     ::shutdown(fd, SHUT_WR);
-    finish();
     return;
   }
   bool open = send_text(fd, "HTTP/1.0 200 OK\r\nConnection: close\r\nCache-Control: no-cache, no-store\r\n"
@@ -217,7 +145,6 @@ void MjpegServer::serve(const std::shared_ptr<Client>& client) {
   }
   std::lock_guard<std::mutex> lock(mutex_);
   --stats_.clients_now;
-  client->finished = true;
 }
 
 }  // namespace terraclean::link

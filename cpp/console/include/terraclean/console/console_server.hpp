@@ -21,14 +21,13 @@
 #include <opencv2/core.hpp>
 #include <optional>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include "terraclean/console/event_tracker.hpp"
 #include "terraclean/console/frame_overlay.hpp"
 #include "terraclean/console/latest_slot.hpp"
 #include "terraclean/console/snapshot.hpp"
-#include "terraclean/link/file_descriptor.hpp"
+#include "terraclean/link/connection_server.hpp"
 #include "terraclean/vision/calibration.hpp"
 #include "terraclean/vision/tracker.hpp"
 
@@ -111,7 +110,7 @@ class ConsoleServer {
   /// The oldest control action not yet taken, without waiting.
   std::optional<OperatorCommand> take_command();
 
-  std::uint16_t port() const { return port_; }
+  std::uint16_t port() const;
   const std::string& token() const { return token_; }
   /// The page's address with the token: what the operator opens.
   std::string url() const;
@@ -120,10 +119,10 @@ class ConsoleServer {
   ConsoleStats stats() const;
 
  private:
-  struct Client;
   struct Encoded;
-  void accept_loop();
-  void serve(const std::shared_ptr<Client>& client);
+  /// Whether a new connection is served: not beyond max_clients (503).
+  bool admit(const link::Connection& connection, std::size_t open);
+  void serve(const link::Connection& connection);
   void stream_events(int fd);
   void serve_frame(int fd);
   void refuse(int fd, int status, const std::string& text);
@@ -133,8 +132,6 @@ class ConsoleServer {
   std::string token_;
   std::string scene_message_;
   std::optional<vision::Calibration> calibration_;
-  link::FileDescriptor listener_;
-  std::uint16_t port_ = 0;
 
   LatestSlot<Snapshot> snapshots_;
   LatestSlot<CameraFrame> frames_;
@@ -148,8 +145,9 @@ class ConsoleServer {
   std::shared_ptr<const Encoded> encoded_;  ///< The newest frame as JPEG.
   ConsoleStats stats_;
   bool stopping_ = false;
-  std::vector<std::shared_ptr<Client>> clients_;
-  std::thread acceptor_;
+
+  /// Accepts and serves the clients; made last, after everything serve() uses.
+  std::unique_ptr<link::ConnectionServer> connections_;
 };
 
 }  // namespace terraclean::console

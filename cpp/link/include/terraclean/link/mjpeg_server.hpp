@@ -17,10 +17,9 @@
 #include <mutex>
 #include <opencv2/core.hpp>
 #include <string>
-#include <thread>
 #include <vector>
 
-#include "terraclean/link/file_descriptor.hpp"
+#include "terraclean/link/connection_server.hpp"
 
 namespace terraclean::link {
 
@@ -59,19 +58,15 @@ class MjpegServer {
   void publish_jpeg(std::vector<std::uint8_t> jpeg);
 
   /// The bound port.
-  std::uint16_t port() const { return port_; }
+  std::uint16_t port() const;
   /// The stream's URL, e.g. http://127.0.0.1:8080/stream.mjpg.
   std::string url() const;
   MjpegStats stats() const;
 
  private:
-  struct Client;
-  void accept_loop();
-  void serve(const std::shared_ptr<Client>& client);
+  void serve(const Connection& connection);
 
   MjpegServerConfig config_;
-  FileDescriptor listener_;
-  std::uint16_t port_ = 0;
 
   mutable std::mutex mutex_;
   std::condition_variable frame_ready_;
@@ -79,8 +74,8 @@ class MjpegServer {
   std::uint64_t generation_ = 0;                            ///< Bumped by every publish.
   bool stopping_ = false;
   MjpegStats stats_;
-  std::vector<std::shared_ptr<Client>> clients_;
-  std::thread acceptor_;
+  /// Accepts and serves the clients; made last, after everything serve() uses.
+  std::unique_ptr<ConnectionServer> connections_;
 };
 
 }  // namespace terraclean::link
