@@ -36,10 +36,27 @@ for example in examples/*.json; do
   .venv/bin/terraclean plan "$example" -q -o "$plan_seeds/$(basename "$example")" || [ $? -eq 1 ]
 done
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
-build/sanitize/fuzz/fuzz_scenario_loader --seconds "$seconds" examples/*.json
-build/sanitize/fuzz/fuzz_plan_loader --seconds "$seconds" "$plan_seeds"/*.json
-build/sanitize/fuzz/fuzz_planner --seconds "$seconds" examples/*.json
-build/sanitize/fuzz/fuzz_frame_decoder --seconds "$seconds" fuzz/corpus/frames/*.bin
+# The four run side by side, each for `seconds` of wall time; each run's
+# output goes to its own log, shown when it fails.
+fuzz_logs=build/sanitize/fuzz-logs
+mkdir -p "$fuzz_logs"
+fuzz() {
+  local target=$1
+  shift
+  build/sanitize/fuzz/"$target" --seconds "$seconds" "$@" >"$fuzz_logs/$target.log" 2>&1 ||
+    { echo "$target failed:" >&2; cat "$fuzz_logs/$target.log" >&2; return 1; }
+  echo "$target: $(tail -n 1 "$fuzz_logs/$target.log")"
+}
+fuzzers=()
+fuzz fuzz_scenario_loader examples/*.json & fuzzers+=($!)
+fuzz fuzz_plan_loader "$plan_seeds"/*.json & fuzzers+=($!)
+fuzz fuzz_planner examples/*.json & fuzzers+=($!)
+fuzz fuzz_frame_decoder fuzz/corpus/frames/*.bin & fuzzers+=($!)
+fuzz_failed=0
+for fuzzer in "${fuzzers[@]}"; do
+  wait "$fuzzer" || fuzz_failed=1
+done
+((fuzz_failed == 0)) || exit 1
 
 echo "==> Python tests (pytest)"
 .venv/bin/python -m pytest
