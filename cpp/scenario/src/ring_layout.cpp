@@ -128,6 +128,21 @@ Ring place_ring_and_robot(const GeneratorOptions& options, Rng& rng, Scenario& s
                        " it; ask for a larger territory or a smaller ring");
 }
 
+/// Adds a can of `radius` at `position` if it stands `gap` [m] clear of every
+/// can placed so far, inside the territory by boundary_gap and off the
+/// robot's manoeuvre disc `robot_disc`; false, changing nothing, otherwise.
+bool place_can_if_free(const GeneratorOptions& options, const geometry::Disc& robot_disc, const Vec2& position,
+                       double radius, double gap, Scenario& scenario, DiscGrid& grid) {
+  const bool free = grid.clear(position, radius, gap) &&
+                    scenario.territory.contains_disc({position, radius + options.boundary_gap}) &&
+                    (position - robot_disc.center).norm() >= robot_disc.radius + radius;
+  if (free) {
+    grid.add({position, radius});
+    scenario.objects.push_back(make_object(scenario.objects.size(), position, radius));
+  }
+  return free;
+}
+
 /// The ring's cans, each shifted at random by up to `jitter`, never onto a
 /// neighbour, the line or the robot's manoeuvre disc.
 void place_ring_cans(const GeneratorOptions& options, Rng& rng, const Ring& ring, Scenario& scenario, DiscGrid& grid) {
@@ -145,13 +160,7 @@ void place_ring_cans(const GeneratorOptions& options, Rng& rng, const Ring& ring
         shift = options.jitter * std::sqrt(rng.uniform()) * Vec2(std::cos(direction), std::sin(direction));
       }
       const Vec2 position(quantise(spot.x() + shift.x()), quantise(spot.y() + shift.y()));
-      placed = grid.clear(position, radius, 0.0) &&
-               scenario.territory.contains_disc({position, radius + options.boundary_gap}) &&
-               (position - robot_disc.center).norm() >= robot_disc.radius + radius;
-      if (placed) {
-        grid.add({position, radius});
-        scenario.objects.push_back(make_object(scenario.objects.size(), position, radius));
-      }
+      placed = place_can_if_free(options, robot_disc, position, radius, 0.0, scenario, grid);
     }
     if (!placed) {
       throw GeneratorError("ring-gap: cannot place ring can " + std::to_string(k + 1) + " of " +
@@ -173,13 +182,8 @@ void place_inside_cans(const GeneratorOptions& options, Rng& rng, const Ring& ri
       const double radius = draw_radius(options, rng);
       const double room = ring.inner - radius;
       const Vec2 position = random_point_near(rng, ring.center, room);
-      placed = (position - ring.center).norm() <= room && grid.clear(position, radius, options.min_gap) &&
-               scenario.territory.contains_disc({position, radius + options.boundary_gap}) &&
-               (position - robot_disc.center).norm() >= robot_disc.radius + radius;
-      if (placed) {
-        grid.add({position, radius});
-        scenario.objects.push_back(make_object(scenario.objects.size(), position, radius));
-      }
+      placed = (position - ring.center).norm() <= room &&
+               place_can_if_free(options, robot_disc, position, radius, options.min_gap, scenario, grid);
     }
     if (!placed) {
       throw GeneratorError("cannot place inside can " + std::to_string(k + 1) + " of " +
