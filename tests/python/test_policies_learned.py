@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import os
 import subprocess
 import sys
 import zipfile
@@ -17,6 +18,7 @@ from terraclean import distributions
 pytest.importorskip("sb3_contrib")
 torch = pytest.importorskip("torch")
 
+from terraclean import training  # noqa: E402
 from terraclean.commands import train  # noqa: E402
 from terraclean.policies import learned  # noqa: E402
 
@@ -226,7 +228,7 @@ def test_failed_write_leaves_the_old_file(tmp_path, monkeypatch):
     def fail(source, destination):
         raise OSError("disk full")
 
-    monkeypatch.setattr(train.os, "replace", fail)
+    monkeypatch.setattr(os, "replace", fail)
     with pytest.raises(OSError, match="disk full"):
         train.main([*TINY, "--out", str(out), "--scenario", "kegelring"])
     assert out.read_bytes() == b"old"
@@ -235,7 +237,7 @@ def test_failed_write_leaves_the_old_file(tmp_path, monkeypatch):
 
 def test_train_from_python_gives_the_commands_model(macro_models, tmp_path):
     out = tmp_path / "library.zip"
-    record = train.train(train.TrainConfig(timesteps=32, out=out, seed=3, num_envs=2, n_steps=16, progress=False))
+    record = training.train(training.TrainConfig(timesteps=32, out=out, seed=3, num_envs=2, n_steps=16, progress=False))
     assert record == learned.read_metadata(out)
     assert _same(_weights(out), _weights(macro_models["a"]))  # the same as `--seed 3` on the command line
     from_command = learned.read_metadata(macro_models["a"])
@@ -247,9 +249,9 @@ def test_train_from_python_gives_the_commands_model(macro_models, tmp_path):
 def test_the_commands_defaults_are_the_configs():
     parser = train.build_parser()
     parsed = train._config(parser, parser.parse_args(["--timesteps", "5", "--out", "m.zip"]))
-    assert parsed == train.TrainConfig(timesteps=5, out="m.zip").resolved()
+    assert parsed == training.TrainConfig(timesteps=5, out="m.zip").resolved()
     assert (parsed.algo, parsed.policy, parsed.net_arch, parsed.progress) == ("maskable-ppo", "slots", (64, 64), True)
-    velocity = train.TrainConfig(timesteps=5, out="m.zip", env="velocity").resolved()
+    velocity = training.TrainConfig(timesteps=5, out="m.zip", env="velocity").resolved()
     assert (velocity.algo, velocity.policy) == ("ppo", "mlp")
 
 
@@ -268,7 +270,7 @@ def test_the_commands_defaults_are_the_configs():
     ],
 )
 def test_train_refuses_a_bad_config_before_writing(settings, message, tmp_path):
-    config = train.TrainConfig(**{"timesteps": 10, "out": tmp_path / "m.zip", **settings})
+    config = training.TrainConfig(**{"timesteps": 10, "out": tmp_path / "m.zip", **settings})
     with pytest.raises(ValueError, match=message):
-        train.train(config)
+        training.train(config)
     assert list(tmp_path.iterdir()) == []
