@@ -268,7 +268,10 @@ int run_simulate(const SimulateArguments& args) {
     }
     return !stopped_by;
   };
-  const behavior::RunResult run = sim_loop::simulate(loaded, options);
+  behavior::RunResult run = sim_loop::simulate(loaded, options);
+  if (stopped_by) {
+    run.reason = "STOP from " + *stopped_by;
+  }
   if (console) {
     console::Snapshot snapshot = last_snapshot;
     console::mark_run_end(snapshot, run, loaded);

@@ -93,5 +93,18 @@ TEST(ExecutiveInterfaces, MovedObjectsArePlannedAgain) {
   EXPECT_GE(run.replans, 1u);
 }
 
+TEST(ExecutiveInterfaces, ProgressSayingStopEndsTheRunAsStoppedByOperator) {
+  const auto scenario = scenario::load_scenario("kegelring");
+  sim::Simulator simulator(scenario);
+  SimPerception perception(simulator);
+  SimDriver driver(simulator);
+  const RunResult run = Executive(scenario).run(perception, driver, [](double time) { return time < 2.0; });
+  EXPECT_EQ(run.outcome, RunOutcome::stopped_by_operator);
+  EXPECT_EQ(to_string(run.outcome), "stopped_by_operator");
+  EXPECT_GE(run.sim_time, 2.0);
+  EXPECT_LT(run.sim_time, 2.1);
+  EXPECT_LT(run.pushes_succeeded, scenario.objects.size());
+}
+
 }  // namespace
 }  // namespace terraclean::behavior

@@ -92,6 +92,27 @@ def page_stats(browser: webdriver.Chrome) -> dict:
     return browser.execute_script("return window.consoleStats")
 
 
+def test_stop_in_a_simulation_ends_its_run_as_stopped_by_operator(cli: str, tmp_path: Path) -> None:
+    run_path = tmp_path / "run.json"
+    process = subprocess.Popen([cli, "simulate", "kegelring", "--realtime", "--ui", "0", "-o", str(run_path)],
+                               stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    try:
+        url = console_url(process, "simulate")
+        status, answer = post(url.replace("/?token=", "/api/stop?token="))
+        assert status == 202 and answer["accepted"], answer
+        out, err = process.communicate(timeout=30)
+    finally:
+        if process.poll() is None:
+            process.kill()
+            process.communicate(timeout=30)
+    assert process.returncode == 1, err
+    assert "stopped_by_operator: STOP from 127.0.0.1:" in err
+    run = json.loads(run_path.read_text())
+    assert run["outcome"] == "stopped_by_operator"
+    assert run["reason"] == "STOP from " + answer["client"]
+    assert run["sim_time"] < 60.0  # stopped, not run to its end (a real-time run of about 30 s)
+
+
 def test_console_of_a_realtime_simulation(cli: str, browser: webdriver.Chrome, tmp_path: Path) -> None:
     run_path = tmp_path / "run.json"
     process = subprocess.Popen(

@@ -222,7 +222,7 @@ RunResult Executive::run(Perception& perception, RobotDriver& driver, const RunP
   begin(view);
   for (;;) {
     if (progress && !progress(view.time)) {
-      finish(RunOutcome::timeout, "", view);
+      finish(RunOutcome::stopped_by_operator, "stopped by the caller", view);
       break;
     }
     const std::optional<control::WheelSpeeds> wheels = tick(view);

@@ -12,6 +12,8 @@ std::string_view to_string(RunOutcome outcome) {
       return "timeout";
     case RunOutcome::failed:
       return "failed";
+    case RunOutcome::stopped_by_operator:
+      return "stopped_by_operator";
   }
   return "unknown";
 }

@@ -68,7 +68,8 @@ planning::PushTimeModel push_time_model(const control::ControllerConfig& control
 bool valid_start(const scenario::Scenario& scenario, const WorldView& view);
 
 /// Called now and then with the simulated time [s], so that long runs can
-/// show progress. Returning false stops the run (outcome timeout).
+/// show progress. Returning false stops the run (outcome
+/// stopped_by_operator).
 using RunProgress = std::function<bool(double time)>;
 
 /// The loop is a state machine ticked once per control period, so that it

@@ -18,6 +18,7 @@ enum class RunOutcome {
   impossible,  ///< The planner found no object it can push.
   timeout,     ///< The scenario's time_limit passed.
   failed,      ///< Given up; see RunResult::reason.
+  stopped_by_operator,  ///< Ended from outside: the run's progress callback said stop (an operator's STOP).
 };
 
 std::string_view to_string(RunOutcome outcome);
