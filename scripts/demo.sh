@@ -9,7 +9,7 @@
 # The exit status is terraclean simulate's: 0 cleared, 1 otherwise.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-bash scripts/setup.sh
+bash scripts/setup.sh --core
 example=${1:-kegelring}
 output=${2:-$example-run.png}
 .venv/bin/terraclean simulate "$example" --image "$output"

@@ -5,19 +5,31 @@
 # and the package itself with its test extras. Safe to run again.
 #
 #   bash scripts/setup.sh            # then: source .venv/bin/activate
+#   bash scripts/setup.sh --core     # only what `terraclean simulate` needs
+#
+# --core leaves out the test and study extras (PyTorch, Stable-Baselines3,
+# Ray, Jupyter's runner, ...) and the headless browser, so that the demo
+# does not wait for them; a later plain run adds them to the same build.
 #
 # Environment: TERRACLEAN_VENV (default .venv), TERRACLEAN_BUILD_DIR (where
 # pip keeps the CMake build, default build/release), PYTHON (default python3).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
+core_only=0
+case "${1:-}" in
+  "") ;;
+  --core) core_only=1 ;;
+  *) echo "usage: bash scripts/setup.sh [--core]; got: $*" >&2; exit 2 ;;
+esac
+
 apt_packages=(
   build-essential cmake ninja-build pkg-config python3 python3-venv python3-dev
   libeigen3-dev libbox2d-dev nlohmann-json3-dev libcli11-dev
   libopencv-dev libopencv-contrib-dev
   libgtest-dev libbenchmark-dev
-  chromium chromium-driver
 )
+((core_only)) || apt_packages+=(chromium chromium-driver)
 
 missing=()
 for package in "${apt_packages[@]}"; do
@@ -51,6 +63,8 @@ fi
 
 build_dir=${TERRACLEAN_BUILD_DIR:-build/release}
 echo "==> building and installing terraclean (C++ core, CLI, Python package) into $venv"
-"$venv/bin/python" -m pip install --quiet --no-build-isolation ".[test]" \
+package=".[test]"
+((core_only)) && package="."
+"$venv/bin/python" -m pip install --quiet --no-build-isolation "$package" \
   -Cbuild-dir="$build_dir" ${TERRACLEAN_CMAKE_DEFINES:-}
 echo "==> ready: source $venv/bin/activate"
