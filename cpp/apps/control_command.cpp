@@ -47,6 +47,7 @@
 #include "terraclean/link/link_url.hpp"
 #include "terraclean/link/robot_connection.hpp"
 #include "terraclean/link/signing_key_file.hpp"
+#include "terraclean/planning/plan_json.hpp"
 #include "terraclean/scenario/file_io.hpp"
 #include "terraclean/scenario/json.hpp"
 #include "terraclean/vision/calibration.hpp"
@@ -328,6 +329,28 @@ int run_control(const ControlArguments& args) {
     behavior::Executive executive(loaded);
     executive.begin(view);
     running = &executive;
+    // The push under way goes into the log as it starts ("push", with the
+    // push as a plan file writes it) and as it ends ("push_end"), so that a
+    // report of the log shows the pushes.
+    std::optional<planning::Push> logged_push;
+    const auto log_push_changes = [&] {
+      const planning::Push* push = executive.current_push();
+      const bool same = push != nullptr && logged_push && push->object == logged_push->object &&
+                        push->start == logged_push->start;
+      if (same || (push == nullptr && !logged_push)) return;
+      const behavior::RunResult& counts = executive.result();
+      const nlohmann::ordered_json tally = {{"attempted", counts.pushes_attempted},
+                                            {"succeeded", counts.pushes_succeeded}};
+      if (logged_push) {
+        log.write("push_end", Clock::now(), {{"object", logged_push->object}, {"pushes", tally}});
+      }
+      if (push != nullptr) {
+        log.write("push", Clock::now(), {{"push", planning::push_to_json(*push)}, {"pushes", tally}});
+        logged_push = *push;
+      } else {
+        logged_push.reset();
+      }
+    };
     int lost_in_a_row = 0;
     bool paused = false;
     for (;;) {
@@ -352,6 +375,7 @@ int run_control(const ControlArguments& args) {
       // Paused: the executive waits, the robot holds still and the link stays fed.
       const std::optional<control::WheelSpeeds> wheels =
           paused ? std::optional<control::WheelSpeeds>(control::WheelSpeeds{0.0, 0.0}) : executive.tick(view);
+      log_push_changes();
       if (console) {
         last_snapshot = snapshot_now(view);
         last_snapshot.mode = paused ? console::RunMode::paused : console::RunMode::running;

@@ -25,7 +25,7 @@ struct ReportArguments {
   std::string run;
   std::string output;
   std::string scenario;
-  std::uint64_t seed = 0;
+  std::optional<std::uint64_t> seed;  // only for run files without conditions
   double sample_rate = 10.0;  // [Hz]
   bool quiet = false;
 };
@@ -75,7 +75,9 @@ void add_report_command(CLI::App& app, int& status) {
   command->add_option("--scenario", args->scenario,
                       "Scenario file or example name: the one a run file was run on (required for run files, which "
                       "are replayed); for a control log, the robot's shape and territory");
-  command->add_option("--seed", args->seed, "The seed the run file was run with")->capture_default_str();
+  command->add_option("--seed", args->seed,
+                      "For a run file that does not record its conditions: the seed it was run with (default 0); "
+                      "newer run files give theirs");
   command->add_option("--sample-rate", args->sample_rate, "Timeline samples per second of the run [Hz]")
       ->capture_default_str();
   command->add_flag("-q,--quiet", args->quiet, "Print nothing but errors");

@@ -3,7 +3,8 @@
 add_library(terraclean_sim_loop
   src/sim_perception.cpp
   src/sim_camera.cpp
-  src/simulate.cpp)
+  src/simulate.cpp
+  src/run_conditions.cpp)
 add_library(terraclean::sim_loop ALIAS terraclean_sim_loop)
 target_include_directories(terraclean_sim_loop PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(terraclean_sim_loop PUBLIC terraclean::behavior terraclean::perception terraclean::sim terraclean::vision

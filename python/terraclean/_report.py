@@ -33,12 +33,13 @@ class RunReport:
                 f'srcdoc="{html.escape(self.html, quote=True)}"></iframe>')
 
 
-def report(run: Union[PathLike, dict[str, Any]], scenario: Optional[PathLike] = None, seed: int = 0,
+def report(run: Union[PathLike, dict[str, Any]], scenario: Optional[PathLike] = None, seed: Optional[int] = None,
            sample_rate: float = 10.0) -> RunReport:
     """The report of `run`: a ``control --log`` file, a ``simulate --json`` run file, or a run
     document as a dict (``json.load`` of one). A run file is replayed from `scenario` (a file or an
-    example name) with its policy and `seed`, and must match. Raises ValueError with the
-    program's message for bad input."""
+    example name) with its policy and the conditions it records (seed, perception, camera), and
+    must match; `seed` is only for run files that do not record theirs (default 0). Raises
+    ValueError with the program's message for bad input."""
     from terraclean.__main__ import _native_program
 
     with tempfile.TemporaryDirectory(prefix="terraclean-report-") as work:
@@ -49,7 +50,9 @@ def report(run: Union[PathLike, dict[str, Any]], scenario: Optional[PathLike] = 
             source = Path(run)
         output = Path(work) / "report.html"
         command = [_native_program(), "report", str(source), "-o", str(output), "-q",
-                   "--seed", str(seed), "--sample-rate", str(sample_rate)]
+                   "--sample-rate", str(sample_rate)]
+        if seed is not None:
+            command += ["--seed", str(seed)]
         if scenario is not None:
             command += ["--scenario", str(scenario)]
         finished = subprocess.run(command, capture_output=True, text=True)

@@ -10,6 +10,8 @@
 #include "terraclean/sim_loop/simulate.hpp"
 #include "terraclean/console/report_sources.hpp"
 #include "terraclean/console/run_report.hpp"
+#include "terraclean/planning/plan_json.hpp"
+#include "terraclean/planning/planner.hpp"
 
 namespace terraclean::console {
 namespace {
@@ -64,6 +66,37 @@ TEST(RunReport, RefusesARunTheReplayDoesNotGive) {
   EXPECT_THROW(report_of_simulation(run, "run.json", scenario, 0), std::invalid_argument);
 }
 
+TEST(RunReport, ReplaysARunFromPixelsWithTheConditionsItRecords) {
+  const scenario::Scenario scenario = two_cans();
+  sim_loop::SimulateOptions options;
+  options.seed = 5;
+  options.perception = sim_loop::PerceptionKind::vision;
+  options.camera.latency = 2;
+  options.camera.noise = vision::CameraNoise::scaled(0.5);
+  const behavior::RunResult run = sim_loop::simulate(scenario, options);
+  ASSERT_EQ(run.outcome, behavior::RunOutcome::cleared);
+  const nlohmann::ordered_json file = behavior::run_to_json(run);
+  ASSERT_EQ(file["conditions"]["perception"], "vision");
+  ASSERT_EQ(file["conditions"]["seed"], 5);
+
+  const RunReport report = report_of_simulation(file, "run.json", scenario);  // no seed: the file's
+  EXPECT_EQ(report.summary["perception"], "vision");
+  EXPECT_EQ(report.summary["seed"], 5);
+  EXPECT_DOUBLE_EQ(report.samples.back().run_time, run.sim_time);
+  try {
+    report_of_simulation(file, "run.json", scenario, 6);
+    FAIL() << "a --seed other than the file's was accepted";
+  } catch (const std::invalid_argument& error) {
+    EXPECT_NE(std::string(error.what()).find("run.json: /conditions/seed: the run was simulated with seed 5, not 6"),
+              std::string::npos)
+        << error.what();
+  }
+  // Without its conditions, the file is replayed from ground truth, which ends otherwise.
+  nlohmann::ordered_json old = file;
+  old.erase("conditions");
+  EXPECT_THROW(report_of_simulation(old, "run.json", scenario, 5), std::invalid_argument);
+}
+
 TEST(RunReport, ReadsAControlLog) {
   const std::filesystem::path path = std::filesystem::path(::testing::TempDir()) / "control-log.jsonl";
   {
@@ -94,6 +127,74 @@ TEST(RunReport, ReadsAControlLog) {
   EXPECT_EQ(kinds, (std::vector<std::string>{"push_finished", "operator", "end"}));
   EXPECT_EQ(report.events[1].text, "stop from 127.0.0.1:5");
   EXPECT_EQ(report.summary["outcome"], "stopped_by_operator");
+}
+
+/// A control log of 30 frames over 1 s in which one can goes out at frame
+/// 20, with `push_line` before frame 5 and `end_line` before frame 21.
+void write_log_with_push(const std::filesystem::path& path, const std::string& push_line, const std::string& end_line) {
+  std::ofstream log(path);
+  log << R"({"type":"start","time":0,"mono":1,"scenario":"ring","camera":"c","robot":"udp://x:1","rate":30})" << '\n';
+  for (int i = 0; i < 30; ++i) {
+    if (i == 5) log << push_line << '\n';
+    if (i == 21) log << end_line << '\n';
+    const bool out = i >= 20;
+    log << R"({"type":"frame","time":)" << i / 30.0 << R"(,"mono":1,"index":)" << i
+        << R"(,"frame_time":0,"detections":{"format":"terraclean-detections","version":1,)"
+        << R"("territory":{"circle":{"center":[0,0],"radius":0.5}},"objects":[{"id":"can1","position":[)"
+        << (out ? 0.6 : 0.25) << R"(,0.1],"radius":0.035,"inside":)" << (out ? "false" : "true")
+        << R"(}],"robot":{"pose":[0,0,0],"stale":false,"age":0},"robot_lost":false}})" << '\n';
+  }
+  log << R"({"type":"end","time":1.1,"mono":2,"outcome":"cleared","reason":"","stop_acknowledged":true})" << '\n';
+}
+
+TEST(RunReport, ShowsThePushesAControlLogRecords) {
+  const planning::Plan plan = planning::Planner().plan_all(two_cans());
+  ASSERT_FALSE(plan.pushes.empty());
+  const planning::Push& planned = plan.pushes.front();
+  const std::filesystem::path path = std::filesystem::path(::testing::TempDir()) / "push-log.jsonl";
+  const nlohmann::ordered_json push_record = {{"type", "push"}, {"time", 5 / 30.0}, {"mono", 1},
+                                              {"push", planning::push_to_json(planned)},
+                                              {"pushes", {{"attempted", 0}, {"succeeded", 0}}}};
+  const nlohmann::ordered_json end_record = {{"type", "push_end"}, {"time", 21 / 30.0}, {"mono", 1},
+                                             {"object", planned.object},
+                                             {"pushes", {{"attempted", 1}, {"succeeded", 1}}}};
+  write_log_with_push(path, push_record.dump(), end_record.dump());
+
+  const RunReport report = report_of_control_log(path.string(), std::nullopt, 100.0);  // every frame
+  std::size_t with_push = 0;
+  for (const Snapshot& sample : report.samples) {
+    if (sample.run_time >= 5 / 30.0 - 1e-9 && sample.run_time < 21 / 30.0 - 1e-9) {
+      ASSERT_TRUE(sample.push.has_value()) << "at " << sample.run_time;
+      EXPECT_EQ(sample.push->object, planned.object);
+      EXPECT_EQ(sample.push->kind, planned.kind);
+      EXPECT_EQ(sample.push->start, planned.start);
+      EXPECT_EQ(sample.push->path.size(), planned.path.size());
+      EXPECT_EQ(sample.state, "push");
+      ++with_push;
+    } else if (sample.run_time >= 21 / 30.0) {
+      EXPECT_FALSE(sample.push.has_value()) << "at " << sample.run_time;
+    }
+  }
+  EXPECT_EQ(with_push, 16u);  // frames 5 to 20
+  EXPECT_EQ(report.samples.back().pushes_succeeded, 1u);
+  EXPECT_EQ(report.samples.back().pushes_attempted, 1u);
+  std::vector<std::string> kinds;
+  for (const ConsoleEvent& event : report.events) kinds.push_back(event.kind);
+  EXPECT_EQ(kinds, (std::vector<std::string>{"push_started", "push_finished", "end"}));
+  EXPECT_EQ(report.events.front().text, std::string(planning::to_string(planned.kind)) + " push of " + planned.object);
+  EXPECT_EQ(report_to_json(report)["pushes"].size(), 1u);  // the push, once
+
+  // A push record that is not a push names its line and field.
+  nlohmann::ordered_json bad = push_record;
+  bad["push"]["kind"] = "fling";
+  write_log_with_push(path, bad.dump(), end_record.dump());
+  try {
+    report_of_control_log(path.string(), std::nullopt);
+    FAIL() << "a push of an unknown kind was accepted";
+  } catch (const std::invalid_argument& error) {
+    EXPECT_NE(std::string(error.what()).find("push-log.jsonl:7: /push"), std::string::npos) << error.what();
+    EXPECT_NE(std::string(error.what()).find("/kind"), std::string::npos) << error.what();
+  }
 }
 
 TEST(RunReport, NamesTheLineOfABadLog) {

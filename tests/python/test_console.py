@@ -322,3 +322,19 @@ def test_report_shows_inline_in_jupyter(cli: str, browser: webdriver.Chrome, tmp
     with pytest.raises(ValueError, match="--scenario"):
         terraclean.report(run_path)
     assert report.save(tmp_path / "saved.html").read_text() == report.html
+
+
+def test_report_replays_a_run_from_pixels_with_its_recorded_camera(cli: str, tmp_path: Path) -> None:
+    import terraclean
+
+    run_path = tmp_path / "vision.json"
+    subprocess.run([cli, "simulate", "kegelring", "-q", "--perception", "vision", "--camera-latency", "2",
+                    "--camera-jpeg", "80", "--seed", "4", "-o", str(run_path)], check=True)
+    run = json.loads(run_path.read_text())
+    conditions = run["conditions"]
+    assert conditions["seed"] == 4 and conditions["perception"] == "vision"
+    assert conditions["camera"]["latency"] == 2 and conditions["camera"]["jpeg_quality"] == 80
+    report = terraclean.report(run_path, scenario="kegelring")   # replayed from pixels, with the file's seed
+    assert '"perception":"vision"' in report.html
+    with pytest.raises(ValueError, match="simulated with seed 4, not 5"):
+        terraclean.report(run_path, scenario="kegelring", seed=5)

@@ -268,6 +268,13 @@ def test_control_clears_the_kegelring_through_robot_sim(cli: str, tmp_path: Path
     assert frames[0]["detections"]["format"] == "terraclean-detections"
     assert len(commands) == report["commands"]["wheel_speed"]  # every command arrived, none twice
     assert {"time", "mono", "seq", "left", "right"} <= commands[0].keys()
+    # Each push is logged as it starts and ends, alternately, the counts rising to the end record's.
+    pushes = [line for line in log if line["type"] in ("push", "push_end")]
+    assert [line["type"] for line in pushes] == ["push", "push_end"] * (len(pushes) // 2)
+    assert all(end["object"] == start["push"]["object"] for start, end in zip(pushes[::2], pushes[1::2]))
+    assert pushes[-1]["pushes"] == {"attempted": log[-1]["pushes"]["attempted"],
+                                    "succeeded": log[-1]["pushes"]["succeeded"]}
+    assert len(pushes) // 2 >= 8 and {"start", "path", "corridor", "kind"} <= pushes[0]["push"].keys()
     # The loop is paced by the camera: one iteration per new frame, never more, and no faster than
     # the camera's 30 frames per (simulated, at most real-time) second.
     loop = log[-1]["loop"]

@@ -41,6 +41,9 @@ nlohmann::ordered_json run_to_json(const RunResult& run) {
       {"attempted", run.pushes_attempted}, {"succeeded", run.pushes_succeeded}, {"unchecked", run.pushes_unchecked}};
   document["replans"] = run.replans;
   document["collisions"] = run.collisions;
+  if (!run.conditions.is_null()) {
+    document["conditions"] = run.conditions;
+  }
   return document;
 }
 

@@ -5,7 +5,9 @@
 #include <stdexcept>
 
 #include "terraclean/console/report_sources.hpp"
+#include "terraclean/planning/plan_json.hpp"
 #include "terraclean/scenario/json.hpp"
+#include "terraclean/scenario/problem.hpp"
 
 namespace terraclean::console {
 
@@ -34,6 +36,12 @@ RunReport report_of_control_log(const std::string& path, const std::optional<sce
   std::size_t initial_objects = 0;
   double next_sample = 0.0;
   bool ended = false;
+  // The executive's push under way and its counts, from "push" and
+  // "push_end" records (logs from before those records have none).
+  std::optional<planning::Push> push;
+  bool pushes_logged = false;
+  std::size_t attempted = 0;
+  std::size_t succeeded = 0;
   std::string text;
   std::size_t number = 0;
   while (std::getline(file, text)) {
@@ -79,7 +87,14 @@ RunReport report_of_control_log(const std::string& path, const std::optional<sce
           sample.robot_stale = robot.at("stale").get<bool>();
         }
         sample.robot_lost = detections.at("robot_lost").get<bool>();
-        sample.pushes_succeeded = initial_objects - sample.objects_left;  // objects out so far
+        if (pushes_logged) {
+          sample.push = push;
+          sample.state = push ? "push" : "plan";
+          sample.pushes_attempted = attempted;
+          sample.pushes_succeeded = succeeded;
+        } else {
+          sample.pushes_succeeded = initial_objects - sample.objects_left;  // objects out so far
+        }
         if (last) {
           for (const ObjectMark& object : sample.objects) {
             const auto before = std::find_if(last->objects.begin(), last->objects.end(),
@@ -97,6 +112,21 @@ RunReport report_of_control_log(const std::string& path, const std::optional<sce
           report.samples.push_back(sample);
         }
         last = std::move(sample);
+      } else if (type == "push" || type == "push_end") {
+        pushes_logged = true;
+        attempted = record.at("pushes").at("attempted").get<std::size_t>();
+        succeeded = record.at("pushes").at("succeeded").get<std::size_t>();
+        if (type == "push") {
+          try {
+            push = planning::push_from_json(record.at("push"), path + ":" + std::to_string(number) + ": /push");
+          } catch (const terraclean::scenario::ScenarioError& error) {
+            throw std::invalid_argument(error.what());
+          }
+          report.events.push_back({time, "push_started", std::string(planning::to_string(push->kind)) +
+                                                             " push of " + push->object});
+        } else {
+          push.reset();
+        }
       } else if (type == "operator") {
         report.events.push_back({time, "operator", record.at("action").get<std::string>() + " from " +
                                                        record.at("client").get<std::string>()});

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "terraclean/behavior/policy.hpp"
+#include "terraclean/sim_loop/run_conditions.hpp"
 #include "terraclean/sim_loop/sim_perception.hpp"
 #include "terraclean/sim_loop/simulate.hpp"
 #include "terraclean/console/report_sources.hpp"
@@ -29,7 +30,8 @@ T field(const nlohmann::ordered_json& run, const std::string& path, const nlohma
 }  // namespace
 
 RunReport report_of_simulation(const nlohmann::ordered_json& run, const std::string& path,
-                               const scenario::Scenario& scenario, std::uint64_t seed, double sample_rate) {
+                               const scenario::Scenario& scenario, std::optional<std::uint64_t> seed,
+                               double sample_rate) {
   if (field<std::string>(run, path, "/format"_json_pointer) != "terraclean-run") {
     throw std::invalid_argument(path + ": /format: must be terraclean-run, got " + run["format"].dump());
   }
@@ -41,7 +43,18 @@ RunReport report_of_simulation(const nlohmann::ordered_json& run, const std::str
     throw std::invalid_argument(path + ": /policy: " + error.what());
   }
   options.policy = policy;
-  options.seed = seed;
+  if (run.contains("conditions")) {
+    // The run file says how it was run: seed, perception and camera.
+    sim_loop::conditions_from_json(run["conditions"], path, options);
+    if (seed && *seed != options.seed) {
+      throw std::invalid_argument(path + ": /conditions/seed: the run was simulated with seed " +
+                                  std::to_string(options.seed) + ", not " + std::to_string(*seed) +
+                                  " (leave --seed out: the file's is used)");
+    }
+  } else {
+    options.seed = seed.value_or(0);  // a run file written before runs recorded their conditions
+  }
+  const std::string perception = options.perception == sim_loop::PerceptionKind::vision ? "vision" : "truth";
 
   RunReport report;
   report.source = "simulate";
@@ -63,9 +76,10 @@ RunReport report_of_simulation(const nlohmann::ordered_json& run, const std::str
   // The replay must be the run of the file.
   const auto differs = [&](const std::string& key, const std::string& file_value, const std::string& replay_value) {
     std::ostringstream message;
-    message << path << ": " << key << ": the replay of " << scenario.name << " with policy " << policy << " and seed "
-            << seed << " gives " << replay_value << ", the file " << file_value
-            << " (was it run with another seed, scenario or --perception?)";
+    message << path << ": " << key << ": the replay of " << scenario.name << " with policy " << policy << ", seed "
+            << options.seed << " and perception " << perception << " gives " << replay_value << ", the file "
+            << file_value << " (was it run on another scenario" << (run.contains("conditions") ? "" : ", seed or perception")
+            << "?)";
     throw std::invalid_argument(message.str());
   };
   const std::string outcome = field<std::string>(run, path, "/outcome"_json_pointer);
@@ -86,7 +100,8 @@ RunReport report_of_simulation(const nlohmann::ordered_json& run, const std::str
   report.summary = {{"outcome", outcome},
                     {"simulated time [s]", sim_time},
                     {"policy", policy},
-                    {"seed", seed},
+                    {"seed", options.seed},
+                    {"perception", perception},
                     {"pushes attempted", replay.pushes_attempted},
                     {"pushes succeeded", replay.pushes_succeeded},
                     {"replans", replay.replans},

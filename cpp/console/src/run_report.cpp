@@ -7,6 +7,7 @@
 
 #include "terraclean/console/snapshot_json.hpp"
 #include "terraclean/console/web_assets.hpp"
+#include "terraclean/planning/plan_json.hpp"
 
 namespace terraclean::console {
 
@@ -48,7 +49,7 @@ nlohmann::ordered_json report_to_json(const RunReport& report) {
     // Each push once; samples name it by its index.
     if (sample.push && (last_push == nullptr || last_push->object != sample.push->object ||
                         last_push->start != sample.push->start)) {
-      nlohmann::ordered_json push = push_to_json(*sample.push);
+      nlohmann::ordered_json push = planning::push_to_json(*sample.push);
       push["time"] = fine(sample.run_time);
       pushes.push_back(std::move(push));
       last_push = &*sample.push;

@@ -34,12 +34,6 @@ const char* to_string(RunMode mode) {
   return "running";
 }
 
-nlohmann::ordered_json push_to_json(const planning::Push& push) {
-  planning::Plan plan;
-  plan.pushes.push_back(push);
-  return planning::plan_to_json(plan)["pushes"][0];
-}
-
 nlohmann::ordered_json status_message(const Snapshot& snapshot, std::optional<std::uint64_t> frame,
                                       double frame_age) {
   nlohmann::ordered_json objects = nlohmann::ordered_json::array();
@@ -62,7 +56,7 @@ nlohmann::ordered_json status_message(const Snapshot& snapshot, std::optional<st
         {"lost", snapshot.robot_lost},
         {"stale", snapshot.robot_stale}}},
       {"objects", objects},
-      {"push", snapshot.push ? push_to_json(*snapshot.push) : nlohmann::ordered_json(nullptr)},
+      {"push", snapshot.push ? planning::push_to_json(*snapshot.push) : nlohmann::ordered_json(nullptr)},
       {"counts",
        {{"objects_left", snapshot.objects_left},
         {"pushes_attempted", snapshot.pushes_attempted},

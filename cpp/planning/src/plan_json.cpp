@@ -394,6 +394,16 @@ Json plan_to_json(const Plan& plan) {
 
 std::string dump_plan(const Plan& plan) { return scenario::layout_json(plan_to_json(plan)); }
 
+Json push_to_json(const Push& push) { return push_json(push, ""); }
+
+Push push_from_json(const Json& value, const std::string& source) {
+  Reader reader;
+  reader.version = kPlanVersion;
+  Push push = reader.push(value, "");
+  if (!reader.problems.empty()) throw ScenarioError(source, std::move(reader.problems));
+  return push;
+}
+
 Plan plan_from_json(const Json& document, const std::string& source) {
   if (!document.is_object()) {
     throw ScenarioError(source, {{"", "a plan must be a JSON object", value_text(document)}});

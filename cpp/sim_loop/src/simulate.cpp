@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "terraclean/sim_loop/run_conditions.hpp"
 #include "terraclean/sim_loop/sim_perception.hpp"
 
 namespace terraclean::sim_loop {
@@ -56,6 +57,7 @@ behavior::RunResult simulate(const scenario::Scenario& scenario, const SimulateO
     result.objects.push_back({state.id, state.position, state.removed, state.removed_at});
   }
   result.policy = options.policy;
+  result.conditions = conditions_to_json(options);
   result.time_outside = simulator.time_outside();
   result.collisions = simulator.collisions();
   result.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();

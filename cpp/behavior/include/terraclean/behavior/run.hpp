@@ -2,6 +2,7 @@
 /// The result of a closed-loop run (docs/formats.md, "Run").
 
 #include <cstddef>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -52,6 +53,10 @@ struct RunResult {
   std::size_t replans = 0;        ///< Plans made again because objects moved or a push failed.
   std::size_t collisions = 0;     ///< Robot-object contacts begun.
   std::vector<TrajectoryPoint> trajectory;  ///< The robot's pose, sampled every control period.
+  /// What a simulated run was run with (seed, perception, camera), as
+  /// sim_loop::conditions_to_json() writes it, so that it can be run again;
+  /// null for a run that was not simulated.
+  nlohmann::ordered_json conditions;
 };
 
 }  // namespace terraclean::behavior

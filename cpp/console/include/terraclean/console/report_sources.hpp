@@ -24,12 +24,16 @@ RunReport report_of_control_log(const std::string& path, const std::optional<sce
 
 /// The report of a `simulate --json` run file (`run`, read from `path`):
 /// the run has no timeline of its own, so it is replayed from `scenario`
-/// with its policy and `seed`, in the simulator, which gives the same run
+/// with its policy and its conditions (seed, perception and camera: see
+/// sim_loop/run_conditions.hpp), in the simulator, which gives the same run
 /// for the same inputs; the replay is sampled `sample_rate` times a
-/// simulated second [Hz]. Throws std::invalid_argument naming the field
-/// when the replay ends differently from the file (another seed or
-/// scenario, or --perception vision).
+/// simulated second [Hz]. `seed` is for run files that do not record their
+/// conditions (default 0); given for one that does, it must be the file's.
+/// Throws std::invalid_argument naming the field when the replay ends
+/// differently from the file (another scenario, or for an old file another
+/// seed or perception).
 RunReport report_of_simulation(const nlohmann::ordered_json& run, const std::string& path,
-                               const scenario::Scenario& scenario, std::uint64_t seed, double sample_rate = 10.0);
+                               const scenario::Scenario& scenario, std::optional<std::uint64_t> seed = std::nullopt,
+                               double sample_rate = 10.0);
 
 }  // namespace terraclean::console

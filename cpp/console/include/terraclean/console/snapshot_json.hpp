@@ -9,9 +9,6 @@
 
 namespace terraclean::console {
 
-/// A push as in the plan format's "pushes" entries (docs/formats.md, "Plan").
-nlohmann::ordered_json push_to_json(const planning::Push& push);
-
 /// The "status" message: `snapshot`, plus the number and age [s] of the
 /// newest camera frame when there is one.
 nlohmann::ordered_json status_message(const Snapshot& snapshot, std::optional<std::uint64_t> frame,

@@ -35,6 +35,15 @@ Plan parse_plan(std::string_view text, const std::string& source = "<string>");
 /// Reads a plan file. Throws scenario::FileError or scenario::ScenarioError.
 Plan load_plan(const std::string& path);
 
+/// One push as plan_to_json() writes it in "pushes" (for logs that record
+/// the push under way).
+nlohmann::ordered_json push_to_json(const Push& push);
+
+/// Reads one push as push_to_json() writes it, with the same checks as a
+/// version-2 plan's pushes. Throws scenario::ScenarioError naming `source`
+/// and each problem's field.
+Push push_from_json(const nlohmann::ordered_json& value, const std::string& source);
+
 /// Writes dump_plan() atomically.
 void save_plan(const Plan& plan, const std::string& path);
 
