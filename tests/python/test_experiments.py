@@ -399,3 +399,11 @@ def test_wilson_interval():
     low, high = wilson_interval(5, 10)
     assert low == pytest.approx(0.2366, abs=1e-3) and high == pytest.approx(0.7634, abs=1e-3)
     assert all(math.isnan(v) for v in wilson_interval(0, 0))
+
+
+def test_require_unique_names_every_repeated_label_once():
+    from terraclean.experiments.labels import require_unique
+
+    require_unique(["a", "b", "c"], "policy")  # distinct: no error
+    with pytest.raises(ValueError, match=r"^policy given twice: a, c$"):
+        require_unique(["c", "a", "b", "a", "c", "c"], "policy")

@@ -360,11 +360,10 @@ class GridAstar::Search::HeapQueue {
                              (static_cast<unsigned>(a.f == b.f) & static_cast<unsigned>(a.tie < b.tie)));
   }
 
-  void heap_push(const HeapEntry& entry) {
-    // Sift up with a hole: move parents down until the entry fits.
-    heap_.emplace_back();
+  /// Puts `entry` at `hole` or above it: moves parents down into the hole
+  /// until the entry fits.
+  void sift_up(const HeapEntry& entry, std::size_t hole) {
     HeapEntry* const heap = heap_.data();
-    std::size_t hole = heap_.size() - 1;
     while (hole > 0) {
       const std::size_t parent = (hole - 1) / kArity;
       if (!before(entry, heap[parent])) break;
@@ -372,6 +371,11 @@ class GridAstar::Search::HeapQueue {
       hole = parent;
     }
     heap[hole] = entry;
+  }
+
+  void heap_push(const HeapEntry& entry) {
+    heap_.emplace_back();
+    sift_up(entry, heap_.size() - 1);
   }
 
   HeapEntry heap_pop() {
@@ -401,13 +405,7 @@ class GridAstar::Search::HeapQueue {
       heap[hole] = heap[child];
       hole = child;
     }
-    while (hole > 0) {
-      const std::size_t parent = (hole - 1) / kArity;
-      if (!before(last, heap[parent])) break;
-      heap[hole] = heap[parent];
-      hole = parent;
-    }
-    heap[hole] = last;
+    sift_up(last, hole);
     return top;
   }
 

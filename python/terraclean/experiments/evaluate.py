@@ -8,6 +8,7 @@ from typing import Any, Iterable, Mapping, Union
 import pandas as pd
 
 from terraclean.experiments import executors
+from terraclean.experiments.labels import require_unique
 from terraclean.experiments.runner import Chunk, PolicyRef
 from terraclean.experiments.scenarios import ScenariosLike, resolve
 from terraclean.policies import registry
@@ -117,10 +118,7 @@ def _policies(policies: PoliciesLike) -> list[PolicyRef]:
         refs = [_policy(name, name) for name in policies]
     if not refs:
         raise ValueError("policies names no policy")
-    labels = [ref.label for ref in refs]
-    duplicates = sorted({label for label in labels if labels.count(label) > 1})
-    if duplicates:
-        raise ValueError(f"policy given twice: {', '.join(duplicates)}")
+    require_unique([ref.label for ref in refs], "policy")
     return refs
 
 

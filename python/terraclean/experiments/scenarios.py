@@ -19,6 +19,7 @@ from typing import Any, Iterable, Union
 
 import terraclean
 from terraclean.experiments import sweeps as _sweeps
+from terraclean.experiments.labels import require_unique
 
 __all__ = ["ScenarioSpec", "resolve", "GENERATOR_ARGUMENTS"]
 
@@ -189,8 +190,5 @@ def resolve(scenarios: ScenariosLike) -> list[ScenarioSpec]:
     specs = [spec for item in items for spec in _one(item)]
     if not specs:
         raise ValueError("scenarios names no scenario")
-    labels = [spec.label for spec in specs]
-    duplicates = sorted({label for label in labels if labels.count(label) > 1})
-    if duplicates:
-        raise ValueError(f"scenario(s) given twice: {', '.join(duplicates)}")
+    require_unique([spec.label for spec in specs], "scenario(s)")
     return specs
