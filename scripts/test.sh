@@ -11,6 +11,8 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs=$(nproc)
+# Each step's header says how long the run has taken so far.
+elapsed() { printf '%dm%02ds' $((SECONDS / 60)) $((SECONDS % 60)); }
 
 # One build serves the wheel and the C++ tests: what is tested is what is
 # installed. It is the demo's build too (scripts/setup.sh's default), so
@@ -20,11 +22,14 @@ export TERRACLEAN_BUILD_DIR=build/release
 export TERRACLEAN_CMAKE_DEFINES="-Ccmake.define.TERRACLEAN_BUILD_TESTS=ON"
 bash scripts/setup.sh
 
-echo "==> C++ tests (CTest)"
+echo "==> [$(elapsed)] C++ tests (CTest)"
 ctest --test-dir "$TERRACLEAN_BUILD_DIR" --output-on-failure -j "$jobs"
 
-echo "==> fuzzing the scenario loader, the plan reader, the planner and the frame decoder with ASan + UBSan"
+echo "==> [$(elapsed)] fuzzing the scenario loader, the plan reader, the planner and the frame decoder with ASan + UBSan"
+# -O1 with line tables, as fuzzing builds usually are: half the compile time
+# of -O2 -g, and stack traces still name the line.
 cmake -S . -B build/sanitize -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
   -DTERRACLEAN_SANITIZE=address,undefined -DTERRACLEAN_BUILD_FUZZERS=ON \
   -DTERRACLEAN_BUILD_TESTS=OFF -DTERRACLEAN_BUILD_PYTHON=OFF >/dev/null
 cmake --build build/sanitize --target fuzz_scenario_loader fuzz_plan_loader fuzz_planner fuzz_frame_decoder -j "$jobs"
@@ -58,5 +63,6 @@ for fuzzer in "${fuzzers[@]}"; do
 done
 ((fuzz_failed == 0)) || exit 1
 
-echo "==> Python tests (pytest)"
-.venv/bin/python -m pytest
+echo "==> [$(elapsed)] Python tests (pytest, on every core)"
+.venv/bin/python -m pytest -n auto
+echo "==> [$(elapsed)] every test passed"
