@@ -2,11 +2,8 @@
 // operator console share, exercised over loopback with plain sockets.
 
 #include <gtest/gtest.h>
-#include <netinet/in.h>
 #include <sys/socket.h>
 #include <unistd.h>
-
-#include <arpa/inet.h>
 
 #include <atomic>
 #include <chrono>
@@ -16,6 +13,7 @@
 #include <thread>
 #include <vector>
 
+#include "support/loopback_client.hpp"
 #include "terraclean/link/connection_server.hpp"
 #include "terraclean/link/tcp_listener.hpp"
 
@@ -24,31 +22,11 @@ namespace {
 using namespace terraclean;
 using namespace std::chrono_literals;
 
-/// A client socket connected to 127.0.0.1:`port`, reads timing out after 2 s.
-int connect_to(std::uint16_t port) {
-  const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
-  timeval wait{2, 0};
-  ::setsockopt(fd, SOL_SOCKET, SO_RCVTIMEO, &wait, sizeof wait);
-  sockaddr_in address{};
-  address.sin_family = AF_INET;
-  address.sin_port = htons(port);
-  address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  EXPECT_EQ(::connect(fd, reinterpret_cast<sockaddr*>(&address), sizeof address), 0);
-  return fd;
-}
+/// A client connected to the server on `port`, reads timing out after 2 s.
+int connect_to(std::uint16_t port) { return test::connect_loopback(port, 2000); }
 
 /// Everything the server sends until it closes the connection.
-std::string read_all(int fd) {
-  std::string reply;
-  char buffer[256];
-  for (;;) {
-    const ssize_t got = ::recv(fd, buffer, sizeof buffer, 0);
-    if (got <= 0) break;
-    reply.append(buffer, static_cast<std::size_t>(got));
-  }
-  ::close(fd);
-  return reply;
-}
+std::string read_all(int fd) { return test::read_until_closed(fd); }
 
 link::FileDescriptor loopback_listener() { return link::listen_tcp("127.0.0.1", 0, "test server"); }
 

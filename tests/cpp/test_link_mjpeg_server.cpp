@@ -16,6 +16,7 @@
 #include <string>
 #include <thread>
 
+#include "support/loopback_client.hpp"
 #include "terraclean/link/frame_grabber.hpp"
 #include "terraclean/link/mjpeg_server.hpp"
 #include "terraclean/vision/frame_source.hpp"
@@ -52,24 +53,9 @@ class Publisher {
 /// A raw HTTP exchange: sends `request`, reads until the server closes,
 /// `limit` bytes came, or nothing came for half a second.
 std::string http(std::uint16_t port, const std::string& request, std::size_t limit = 1 << 20) {
-  const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
-  timeval wait{0, 500000};
-  ::setsockopt(fd, SOL_SOCKET, SO_RCVTIMEO, &wait, sizeof wait);
-  sockaddr_in address{};
-  address.sin_family = AF_INET;
-  address.sin_port = htons(port);
-  address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  EXPECT_EQ(::connect(fd, reinterpret_cast<sockaddr*>(&address), sizeof address), 0);
+  const int fd = test::connect_loopback(port, 500);
   EXPECT_EQ(::send(fd, request.data(), request.size(), 0), static_cast<ssize_t>(request.size()));
-  std::string reply;
-  char buffer[4096];
-  while (reply.size() < limit) {
-    const ssize_t got = ::recv(fd, buffer, sizeof buffer, 0);
-    if (got <= 0) break;
-    reply.append(buffer, static_cast<std::size_t>(got));
-  }
-  ::close(fd);
-  return reply;
+  return test::read_until_closed(fd, limit);
 }
 
 TEST(MjpegServer, CaptureSourceReadsTheStream) {
