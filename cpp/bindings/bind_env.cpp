@@ -165,23 +165,13 @@ void bind_env(py::module_& m) {
           [](env::Env& e, const py::handle& action, bool image) -> py::tuple {
             const auto [left, right] = wheel_speeds(action);
             env::StepResult result;
-            if (image) {
-              // The step and its picture in one release of the GIL, drawn
-              // straight into the array returned.
-              py::array_t<std::uint8_t> observation({e.config().image_height, e.config().image_width, 3});
-              const std::span<std::uint8_t> pixels(observation.mutable_data(),
-                                                   static_cast<std::size_t>(observation.size()));
-              {
-                py::gil_scoped_release release;
-                result = e.step(left, right);
-                e.draw_image(pixels);
-              }
-              return py::make_tuple(std::move(observation), result.reward, result.terminated, result.truncated,
-                                    step_info(result));
-            }
             {
               py::gil_scoped_release release;
               result = e.step(left, right);
+            }
+            if (image) {
+              return py::make_tuple(image_array(e), result.reward, result.terminated, result.truncated,
+                                    step_info(result));
             }
             return step_tuple(result, step_info(result));
           },
