@@ -92,7 +92,9 @@ void OperatorConsole::offer_frame(const vision::Frame& frame, const vision::Dete
   copy.image = frame.image.clone();  // the source may reuse its buffer
   copy.detections = detections;
   copy.index = frame.index;
-  copy.captured = Clock::now();
+  // From the camera's delivery where there was one: the page's latency
+  // then includes the wait for the loop and the detection.
+  copy.captured = frame.arrived != Clock::time_point{} ? frame.arrived : Clock::now();
   if (push != nullptr) {
     console::PushOverlay overlay{*push, push->start, maneuver_radius};
     const auto is_pushed = [&](const vision::TrackedObject& object) { return object.id == push->object; };

@@ -11,6 +11,11 @@
 
   function $(id) { return document.getElementById(id); }
   function fixed(value, digits) { return value === null || value === undefined ? "–" : Number(value).toFixed(digits); }
+  // Sets an element's text only when it changes, so that an unchanged field costs the browser no layout.
+  function show(id, text) {
+    var element = $(id);
+    if (element.textContent !== text) element.textContent = text;
+  }
 
   $("control-note").textContent = token ? "control enabled for this run" : "view only: open the URL the program printed to control the robot";
   ["pause", "resume", "stop"].forEach(function (action) {
@@ -54,26 +59,26 @@
     mode.textContent = status.mode + (status.outcome ? ": " + status.outcome : "");
     mode.className = "mode " + (status.outcome === "cleared" ? "running" : status.mode);
     var c = status.counts;
-    $("objects-left").textContent = String(c.objects_left);
-    $("pushes").textContent = c.pushes_succeeded + " done of " + c.pushes_attempted + " begun";
-    $("replans").textContent = String(c.replans);
-    $("state").textContent = status.state + (status.push ? " (" + status.push.kind + " " + status.push.object + ")" : "");
-    $("reason").textContent = status.reason || "–";
-    $("loop").textContent = fixed(status.loop.period * 1000, 1) + " ms (median " + fixed(status.loop.median_period * 1000, 1) + " ms)";
+    show("objects-left", String(c.objects_left));
+    show("pushes", c.pushes_succeeded + " done of " + c.pushes_attempted + " begun");
+    show("replans", String(c.replans));
+    show("state", status.state + (status.push ? " (" + status.push.kind + " " + status.push.object + ")" : ""));
+    show("reason", status.reason || "–");
+    show("loop", fixed(status.loop.period * 1000, 1) + " ms (median " + fixed(status.loop.median_period * 1000, 1) + " ms)");
     if (status.link) {
       var l = status.link;
-      $("link").textContent = l.frames_ok + " frames ok, " + l.bad_crc + " bad CRC, " + l.sequence_lost + " lost; telemetry " + fixed(l.since_telemetry * 1000, 0) + " ms ago";
-      $("telemetry").textContent = "battery " + fixed(l.battery, 2) + " V, wheels " + fixed(l.left_speed, 2) + " / " + fixed(l.right_speed, 2) + " m/s";
+      show("link", l.frames_ok + " frames ok, " + l.bad_crc + " bad CRC, " + l.sequence_lost + " lost; telemetry " + fixed(l.since_telemetry * 1000, 0) + " ms ago");
+      show("telemetry", "battery " + fixed(l.battery, 2) + " V, wheels " + fixed(l.left_speed, 2) + " / " + fixed(l.right_speed, 2) + " m/s");
     } else {
-      $("link").textContent = "simulated";
-      $("telemetry").textContent = "–";
+      show("link", "simulated");
+      show("telemetry", "–");
     }
-    $("elapsed").textContent = fixed(status.elapsed, 1) + " s (run clock " + fixed(status.run_time, 1) + " s)";
+    show("elapsed", fixed(status.elapsed, 1) + " s (run clock " + fixed(status.run_time, 1) + " s)");
     if (status.mode === "stopped" || status.mode === "ended") {
       ["pause", "resume", "stop"].forEach(function (action) { $(action).disabled = true; });
     }
     if (status.stop_acknowledged !== null) {
-      $("control-note").textContent = "STOP " + (status.stop_acknowledged ? "acknowledged by the robot" : "sent; not acknowledged (the robot's watchdog stops it)");
+      show("control-note", "STOP " + (status.stop_acknowledged ? "acknowledged by the robot" : "sent; not acknowledged (the robot's watchdog stops it)"));
     }
     if (scene) TerracleanMap.draw($("map"), scene, status);
     showFrame(status.frame, received);

@@ -38,6 +38,9 @@ std::optional<Frame> CaptureSource::next() {
   if (!capture_.read(frame.image) || frame.image.empty()) {
     return std::nullopt;
   }
+  if (!file_) {
+    frame.arrived = std::chrono::steady_clock::now();
+  }
   // After a read, FFmpeg's position is the time stamp of the frame just read.
   frame.time = file_ ? capture_.get(cv::CAP_PROP_POS_MSEC) / 1000.0
                      : std::chrono::duration<double>(std::chrono::steady_clock::now() - opened_).count();

@@ -18,6 +18,10 @@ struct Frame {
   cv::Mat image;           ///< CV_8UC3, BGR.
   double time = 0.0;       ///< When it was taken [s], on the source's clock.
   std::uint64_t index = 0; ///< 0, 1, 2, ... in the order delivered.
+  /// When a live source (a camera or stream) delivered it, on this
+  /// machine's steady clock, for latencies shown to an operator; the
+  /// clock's epoch for frames with no such moment (files, simulations).
+  std::chrono::steady_clock::time_point arrived{};
 };
 
 class FrameSource {
