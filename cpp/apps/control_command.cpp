@@ -335,8 +335,7 @@ int run_control(const ControlArguments& args) {
     std::optional<planning::Push> logged_push;
     const auto log_push_changes = [&] {
       const planning::Push* push = executive.current_push();
-      const bool same = push != nullptr && logged_push && push->object == logged_push->object &&
-                        push->start == logged_push->start;
+      const bool same = push != nullptr && logged_push && planning::same_push(*push, *logged_push);
       if (same || (push == nullptr && !logged_push)) return;
       const behavior::RunResult& counts = executive.result();
       const nlohmann::ordered_json tally = {{"attempted", counts.pushes_attempted},

@@ -142,9 +142,9 @@ int run_simulate(const SimulateArguments& args) {
   options.policy = args.policy;
   const scenario::Scenario loaded = scenario::load_scenario(args.scenario);
   options.seed = args.seed;
-  if (args.perception == "vision") {
-    options.perception = sim_loop::PerceptionKind::vision;
-  } else if (args.perception != "truth") {
+  if (const auto kind = sim_loop::perception_kind_from_string(args.perception)) {
+    options.perception = *kind;
+  } else {
     throw std::invalid_argument("--perception must be truth or vision, got " + args.perception);
   }
   if (!(std::abs(args.camera_tilt) <= 60.0)) {

@@ -130,9 +130,9 @@ void bind_behavior(py::module_& m) {
         }
         options.seed = seed;
         options.odometry_noise = odometry_noise;
-        if (perception == "vision") {
-          options.perception = sim_loop::PerceptionKind::vision;
-        } else if (perception != "truth") {
+        if (const auto kind = sim_loop::perception_kind_from_string(perception)) {
+          options.perception = *kind;
+        } else {
           throw py::value_error("perception must be 'truth' or 'vision', got '" + perception + "'");
         }
         if (!(std::abs(camera_tilt) <= 1.05)) {

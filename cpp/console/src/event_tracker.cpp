@@ -4,13 +4,9 @@
 
 namespace terraclean::console {
 
-namespace {
-
 std::string push_words(const planning::Push& push) {
   return std::string(planning::to_string(push.kind)) + " push of " + push.object;
 }
-
-}  // namespace
 
 std::vector<ConsoleEvent> EventTracker::update(const Snapshot& now) {
   std::vector<ConsoleEvent> events;
@@ -28,7 +24,7 @@ std::vector<ConsoleEvent> EventTracker::update(const Snapshot& now) {
   if (now.replans > last_.replans) {
     add("replan", "replanned" + (now.reason.empty() ? std::string() : ": " + now.reason));
   }
-  if (now.push && (!last_.push || last_.push->object != now.push->object || last_.push->start != now.push->start)) {
+  if (now.push && (!last_.push || !planning::same_push(*last_.push, *now.push))) {
     add("push_started", push_words(*now.push));
   }
   if (now.robot_lost && !last_.robot_lost) add("robot_lost", "robot's marker lost: holding still");

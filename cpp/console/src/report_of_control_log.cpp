@@ -4,6 +4,7 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "terraclean/console/event_tracker.hpp"
 #include "terraclean/console/report_sources.hpp"
 #include "terraclean/planning/plan_json.hpp"
 #include "terraclean/scenario/json.hpp"
@@ -122,8 +123,7 @@ RunReport report_of_control_log(const std::string& path, const std::optional<sce
           } catch (const terraclean::scenario::ScenarioError& error) {
             throw std::invalid_argument(error.what());
           }
-          report.events.push_back({time, "push_started", std::string(planning::to_string(push->kind)) +
-                                                             " push of " + push->object});
+          report.events.push_back({time, "push_started", push_words(*push)});
         } else {
           push.reset();
         }

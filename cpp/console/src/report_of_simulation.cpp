@@ -54,7 +54,7 @@ RunReport report_of_simulation(const nlohmann::ordered_json& run, const std::str
   } else {
     options.seed = seed.value_or(0);  // a run file written before runs recorded their conditions
   }
-  const std::string perception = options.perception == sim_loop::PerceptionKind::vision ? "vision" : "truth";
+  const std::string perception(sim_loop::to_string(options.perception));
 
   RunReport report;
   report.source = "simulate";

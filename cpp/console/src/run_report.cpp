@@ -47,8 +47,7 @@ nlohmann::ordered_json report_to_json(const RunReport& report) {
   const planning::Push* last_push = nullptr;
   for (const Snapshot& sample : report.samples) {
     // Each push once; samples name it by its index.
-    if (sample.push && (last_push == nullptr || last_push->object != sample.push->object ||
-                        last_push->start != sample.push->start)) {
+    if (sample.push && (last_push == nullptr || !planning::same_push(*last_push, *sample.push))) {
       nlohmann::ordered_json push = planning::push_to_json(*sample.push);
       push["time"] = fine(sample.run_time);
       pushes.push_back(std::move(push));

@@ -58,6 +58,8 @@ std::optional<Enum> value_of(const NameTable<Enum, N>& table, std::string_view n
 
 }  // namespace
 
+bool same_push(const Push& a, const Push& b) { return a.object == b.object && a.start == b.start; }
+
 std::string_view to_string(Algorithm algorithm) { return name_of(kAlgorithmNames, algorithm); }
 std::string_view to_string(PushKind kind) { return name_of(kPushKindNames, kind); }
 std::string_view to_string(Outcome outcome) { return name_of(kOutcomeNames, outcome); }

@@ -10,6 +10,8 @@
 #include <string_view>
 #include <utility>
 
+#include "terraclean/scenario/json_text.hpp"
+
 namespace terraclean::sim_loop {
 
 namespace {
@@ -26,7 +28,7 @@ class Fields {
     for (const auto& [key, value] : object.items()) {
       bool listed = false;
       for (const std::string_view name : known) listed = listed || name == key;
-      if (!listed) fail("/" + key, "is not a field here", value);
+      if (!listed) fail("/" + scenario::pointer_key(key), "is not a field here", value);
     }
   }
 
@@ -63,7 +65,7 @@ class Fields {
 
   [[noreturn]] void fail(const std::string& key, const std::string& what, const Json& value) const {
     throw std::invalid_argument(source_ + ": " + path_ + key + ": " + what +
-                                (value.is_null() ? std::string() : ", got " + value.dump()));
+                                (value.is_null() ? std::string() : ", got " + scenario::value_text(value)));
   }
 
   const std::string& path() const { return path_; }
@@ -79,7 +81,7 @@ class Fields {
 Json conditions_to_json(const SimulateOptions& options) {
   Json conditions = {{"seed", options.seed},
                      {"odometry_noise", options.odometry_noise},
-                     {"perception", options.perception == PerceptionKind::vision ? "vision" : "truth"}};
+                     {"perception", to_string(options.perception)}};
   if (options.perception == PerceptionKind::vision) {
     const SimCameraOptions& camera = options.camera;
     conditions["camera"] = {
@@ -106,11 +108,13 @@ void conditions_from_json(const Json& conditions, const std::string& source, Sim
   read.odometry_noise = fields.number("odometry_noise");
   if (!(read.odometry_noise >= 0.0)) fields.fail("/odometry_noise", "must be >= 0", fields.at("odometry_noise"));
   const Json& perception = fields.at("perception");
-  if (perception == "truth") {
-    read.perception = PerceptionKind::truth;
+  const std::optional<PerceptionKind> kind =
+      perception.is_string() ? perception_kind_from_string(perception.get<std::string>()) : std::nullopt;
+  if (!kind) fields.fail("/perception", "must be \"truth\" or \"vision\"", perception);
+  read.perception = *kind;
+  if (*kind == PerceptionKind::truth) {
     if (conditions.contains("camera")) fields.fail("/camera", "is only for perception vision", conditions["camera"]);
-  } else if (perception == "vision") {
-    read.perception = PerceptionKind::vision;
+  } else {
     const Fields camera = fields.object("camera", {"tilt", "distance", "image", "distortion", "noise", "frame_rate",
                                                    "latency", "jpeg_quality"});
     SimCameraOptions& out = read.camera;
@@ -144,8 +148,6 @@ void conditions_from_json(const Json& conditions, const std::string& source, Sim
     } catch (const std::invalid_argument& error) {
       throw std::invalid_argument(source + ": " + camera.path() + ": " + error.what());
     }
-  } else {
-    fields.fail("/perception", "must be \"truth\" or \"vision\"", perception);
   }
   options = std::move(read);
 }

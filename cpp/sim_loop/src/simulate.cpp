@@ -10,6 +10,14 @@
 
 namespace terraclean::sim_loop {
 
+std::string_view to_string(PerceptionKind kind) { return kind == PerceptionKind::vision ? "vision" : "truth"; }
+
+std::optional<PerceptionKind> perception_kind_from_string(std::string_view name) {
+  if (name == "truth") return PerceptionKind::truth;
+  if (name == "vision") return PerceptionKind::vision;
+  return std::nullopt;
+}
+
 behavior::RunResult simulate(const scenario::Scenario& scenario, const SimulateOptions& options) {
   const auto began = std::chrono::steady_clock::now();
   if (options.perception == PerceptionKind::vision) {

@@ -17,6 +17,9 @@ struct ConsoleEvent {
   std::string text;      ///< One line for a person.
 };
 
+/// A push as the events name it, e.g. "out push of can3".
+std::string push_words(const planning::Push& push);
+
 class EventTracker {
  public:
   /// The events between the last snapshot and `now`; none for the first.

@@ -25,8 +25,10 @@ struct Connection {
 
 class ConnectionServer {
  public:
-  /// Serves one connection, on that connection's thread; the socket is
-  /// closed when it returns.
+  /// Serves one connection, on that connection's thread. The socket is
+  /// closed when the thread is next joined (by the accepting thread, within
+  /// its 100 ms poll, or by stop()), so a handler that is done should shut
+  /// its side down.
   using Serve = std::function<void(const Connection&)>;
   /// Decides, on the accepting thread, whether a new connection is served,
   /// given how many are open; one it refuses it may answer first, and it is

@@ -92,6 +92,10 @@ struct Plan {
 /// File names of the enums: "primitive" / "minimal" / "single_object" /
 /// "extended", "out" / "group" / "relocate", "cleared" / "impossible" /
 /// "cancelled", and the reason names above.
+/// Whether `a` and `b` are the same push: of the same object from the same
+/// start place. A push planned again from elsewhere is another push.
+bool same_push(const Push& a, const Push& b);
+
 std::string_view to_string(Algorithm algorithm);
 std::string_view to_string(PushKind kind);
 std::string_view to_string(Outcome outcome);

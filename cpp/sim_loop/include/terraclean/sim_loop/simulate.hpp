@@ -4,7 +4,9 @@
 
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
+#include <string_view>
 
 #include "terraclean/behavior/executive.hpp"
 #include "terraclean/behavior/run.hpp"
@@ -24,6 +26,11 @@ enum class PerceptionKind {
   truth,   ///< The simulator's ground truth (SimPerception).
   vision,  ///< The synthetic camera's frames, through the detector and tracker (VisionPerception).
 };
+
+/// "truth" or "vision", as the command line and run files name them.
+std::string_view to_string(PerceptionKind kind);
+/// The kind `name` names ("truth" or "vision"); nullopt for any other.
+std::optional<PerceptionKind> perception_kind_from_string(std::string_view name);
 
 /// How simulate() runs: the world's seed, the executive, and what it sees through.
 struct SimulateOptions {
