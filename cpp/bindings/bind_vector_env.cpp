@@ -57,16 +57,19 @@ std::vector<double> widen(const void* data, std::size_t count) {
 /// floating-point array of shape (N, 2) with finite values.
 std::vector<double> wheel_actions(const py::handle& actions, std::size_t n) {
   const auto array = py::array::ensure(actions);
-  const std::string expected = "actions must be a float array of shape (" + std::to_string(n) +
-                               ", 2) (left and right wheel speeds in [-1, 1] for each env)";
+  // Built only for an error: a step's own cost is a few microseconds.
+  const auto expected = [n] {
+    return "actions must be a float array of shape (" + std::to_string(n) +
+           ", 2) (left and right wheel speeds in [-1, 1] for each env)";
+  };
   if (!array) {
-    throw py::value_error(expected + ", got " + py::repr(actions).cast<std::string>());
+    throw py::value_error(expected() + ", got " + py::repr(actions).cast<std::string>());
   }
   if (array.dtype().kind() != 'f') {
-    throw py::value_error(expected + ", got dtype " + dtype_text(array));
+    throw py::value_error(expected() + ", got dtype " + dtype_text(array));
   }
   if (array.ndim() != 2 || static_cast<std::size_t>(array.shape(0)) != n || array.shape(1) != 2) {
-    throw py::value_error(expected + ", got shape " + shape_text(array));
+    throw py::value_error(expected() + ", got shape " + shape_text(array));
   }
   // float32 (the action space's dtype) and float64 are read in place; other
   // widths and strided arrays are converted first.
@@ -92,23 +95,25 @@ std::vector<double> wheel_actions(const py::handle& actions, std::size_t n) {
 /// array of shape (N,) with values in [0, count).
 Integers macro_actions(const py::handle& actions, std::size_t n, std::size_t count) {
   const auto array = py::array::ensure(actions);
-  const std::string expected = "macro actions must be an integer array of shape (" + std::to_string(n) +
-                               ",) with values in [0, " + std::to_string(count) + ")";
+  const auto expected = [n, count] {
+    return "macro actions must be an integer array of shape (" + std::to_string(n) + ",) with values in [0, " +
+           std::to_string(count) + ")";
+  };
   if (!array) {
-    throw py::value_error(expected + ", got " + py::repr(actions).cast<std::string>());
+    throw py::value_error(expected() + ", got " + py::repr(actions).cast<std::string>());
   }
   const char kind = array.dtype().kind();
   if (kind != 'i' && kind != 'u') {
-    throw py::value_error(expected + ", got dtype " + dtype_text(array));
+    throw py::value_error(expected() + ", got dtype " + dtype_text(array));
   }
   if (array.ndim() != 1 || static_cast<std::size_t>(array.shape(0)) != n) {
-    throw py::value_error(expected + ", got shape " + shape_text(array));
+    throw py::value_error(expected() + ", got shape " + shape_text(array));
   }
   if (kind == 'u') {
     const auto wide = py::array_t<std::uint64_t, py::array::c_style | py::array::forcecast>::ensure(array);
     for (std::size_t i = 0; i < n; ++i) {
       if (wide.data()[i] >= count) {
-        throw py::value_error(expected + ", got " + std::to_string(wide.data()[i]) + " for env " + std::to_string(i));
+        throw py::value_error(expected() + ", got " + std::to_string(wide.data()[i]) + " for env " + std::to_string(i));
       }
     }
   }
@@ -116,80 +121,87 @@ Integers macro_actions(const py::handle& actions, std::size_t n, std::size_t cou
   for (std::size_t i = 0; i < n; ++i) {
     const std::int64_t a = values.data()[i];
     if (a < 0 || static_cast<std::uint64_t>(a) >= count) {
-      throw py::value_error(expected + ", got " + std::to_string(a) + " for env " + std::to_string(i));
+      throw py::value_error(expected() + ", got " + std::to_string(a) + " for env " + std::to_string(i));
     }
   }
   return values;
 }
 
+/// A new C-contiguous NumPy array of `shape`, stored in `holder`, as a span
+/// of `count` values of type Out (bools and int64s take the 0/1 flags and
+/// counts C++ writes as uint8 and uint64).
+template <class T, class Out = T>
+std::span<Out> new_array(py::object& holder, const std::vector<py::ssize_t>& shape, std::size_t count) {
+  py::array_t<T> array(shape);
+  Out* data = reinterpret_cast<Out*>(array.mutable_data());
+  holder = std::move(array);
+  return {data, count};
+}
+
 /// NumPy arrays for one batch, and the VectorOutputs that point into them.
+/// Arrays that a batch does not fill are not made (a default py::array_t
+/// would be an allocation of its own).
 struct BatchArrays {
-  py::array_t<float> observations;
-  py::array_t<std::uint8_t> images;
-  py::array_t<double> rewards;
-  py::array_t<bool> terminated;
-  py::array_t<bool> truncated;
-  py::array_t<std::int64_t> removed;
-  py::array_t<double> sim_time;
-  py::array_t<double> path_length;
-  py::array_t<std::int64_t> pushes_attempted;
-  py::array_t<std::int64_t> pushes_succeeded;
-  py::array_t<std::int64_t> contact_pushes;
-  py::array_t<double> planning_seconds;
-  py::array_t<double> physics_seconds;
+  py::object observations;  ///< float32 (N, size), unless images.
+  py::object images;        ///< uint8 (N, H, W, 3), with observation="image".
+  py::object rewards, terminated, truncated, removed, sim_time, path_length;
+  py::object pushes_attempted, pushes_succeeded, contact_pushes, planning_seconds, physics_seconds;  ///< Macro mode.
   std::vector<env::MacroFailure> macro_failures;
   std::vector<std::string> truncations;
   bool as_images = false;
+  bool macro = false;
   env::VectorOutputs outputs;
 
   /// `as_images`: the observations are images (observation="image");
   /// `macro`: the macro-mode info too.
-  BatchArrays(const env::VectorEnv& v, bool images_wanted, bool macro) : as_images(images_wanted) {
+  BatchArrays(const env::VectorEnv& v, bool images_wanted, bool macro_wanted)
+      : as_images(images_wanted), macro(macro_wanted) {
     const auto n = static_cast<py::ssize_t>(v.size());
     const auto count = v.size();
     if (as_images) {
       const auto& c = v.config();
-      images = py::array_t<std::uint8_t>({n, py::ssize_t{c.image_height}, py::ssize_t{c.image_width}, py::ssize_t{3}});
-      outputs.images = {images.mutable_data(), count * v.image_size()};
+      outputs.images = new_array<std::uint8_t>(
+          images, {n, py::ssize_t{c.image_height}, py::ssize_t{c.image_width}, py::ssize_t{3}}, count * v.image_size());
     } else {
-      observations = py::array_t<float>({n, static_cast<py::ssize_t>(v.observation_size())});
-      outputs.observations = {observations.mutable_data(), count * v.observation_size()};
+      outputs.observations = new_array<float>(observations, {n, static_cast<py::ssize_t>(v.observation_size())},
+                                              count * v.observation_size());
     }
-    rewards = py::array_t<double>(n);
-    terminated = py::array_t<bool>(n);
-    truncated = py::array_t<bool>(n);
-    removed = py::array_t<std::int64_t>(n);
-    sim_time = py::array_t<double>(n);
-    outputs.rewards = {rewards.mutable_data(), count};
-    // bool and int64 buffers take the flags (0 or 1) and counts C++ writes.
-    outputs.terminated = {reinterpret_cast<std::uint8_t*>(terminated.mutable_data()), count};
-    outputs.truncated = {reinterpret_cast<std::uint8_t*>(truncated.mutable_data()), count};
-    outputs.removed = {reinterpret_cast<std::uint64_t*>(removed.mutable_data()), count};
-    outputs.sim_time = {sim_time.mutable_data(), count};
-    path_length = py::array_t<double>(n);
-    outputs.path_length = {path_length.mutable_data(), count};
+    outputs.rewards = new_array<double>(rewards, {n}, count);
+    outputs.terminated = new_array<bool, std::uint8_t>(terminated, {n}, count);
+    outputs.truncated = new_array<bool, std::uint8_t>(truncated, {n}, count);
+    outputs.removed = new_array<std::int64_t, std::uint64_t>(removed, {n}, count);
+    outputs.sim_time = new_array<double>(sim_time, {n}, count);
+    outputs.path_length = new_array<double>(path_length, {n}, count);
     if (macro) {
-      pushes_attempted = py::array_t<std::int64_t>(n);
-      pushes_succeeded = py::array_t<std::int64_t>(n);
-      outputs.pushes_attempted = {reinterpret_cast<std::uint64_t*>(pushes_attempted.mutable_data()), count};
-      outputs.pushes_succeeded = {reinterpret_cast<std::uint64_t*>(pushes_succeeded.mutable_data()), count};
-      contact_pushes = py::array_t<std::int64_t>(n);
-      outputs.contact_pushes = {reinterpret_cast<std::uint64_t*>(contact_pushes.mutable_data()), count};
-      planning_seconds = py::array_t<double>(n);
-      physics_seconds = py::array_t<double>(n);
+      outputs.pushes_attempted = new_array<std::int64_t, std::uint64_t>(pushes_attempted, {n}, count);
+      outputs.pushes_succeeded = new_array<std::int64_t, std::uint64_t>(pushes_succeeded, {n}, count);
+      outputs.contact_pushes = new_array<std::int64_t, std::uint64_t>(contact_pushes, {n}, count);
+      outputs.planning_seconds = new_array<double>(planning_seconds, {n}, count);
+      outputs.physics_seconds = new_array<double>(physics_seconds, {n}, count);
       macro_failures.resize(count);
       truncations.resize(count);
-      outputs.planning_seconds = {planning_seconds.mutable_data(), count};
-      outputs.physics_seconds = {physics_seconds.mutable_data(), count};
       outputs.macro_failures = macro_failures;
       outputs.truncations = truncations;
     }
   }
 
-  py::object observation() const { return as_images ? py::object(images) : py::object(observations); }
+  /// True when no one but this set holds any of its arrays, so that a new
+  /// batch may be written into them unseen.
+  bool unshared() const {
+    for (const py::object* array : {&observations, &images, &rewards, &terminated, &truncated, &removed, &sim_time,
+                                    &path_length, &pushes_attempted, &pushes_succeeded, &contact_pushes,
+                                    &planning_seconds, &physics_seconds}) {
+      if (*array && array->ref_count() != 1) {
+        return false;
+      }
+    }
+    return true;
+  }
+
+  py::object observation() const { return as_images ? images : observations; }
 
   /// The info arrays, keyed as the single env's info.
-  py::dict info(bool macro) const {
+  py::dict info() const {
     py::dict info;
     info["removed"] = removed;
     info["sim_time"] = sim_time;
@@ -216,6 +228,43 @@ struct BatchArrays {
   }
 };
 
+/// The step batches' arrays, kept for reuse: a step is written into a set
+/// that nobody holds any more (the caller has let go of the step's result
+/// and of every view of it) instead of new arrays, which would cost about a
+/// tenth of a velocity batch to allocate. What a caller still holds is
+/// never written again.
+class BatchPool {
+ public:
+  /// A set for a batch of this kind: a kept one that is neither shared nor
+  /// in a started step, or a new one (kept when there is room).
+  std::shared_ptr<BatchArrays> take(const env::VectorEnv& v, bool images, bool macro) {
+    std::shared_ptr<BatchArrays>* room = nullptr;
+    for (std::shared_ptr<BatchArrays>& set : sets_) {
+      if (set.use_count() != 1 || !set->unshared()) {
+        continue;
+      }
+      if (set->as_images == images && set->macro == macro) {
+        return set;
+      }
+      room = &set;
+    }
+    auto fresh = std::make_shared<BatchArrays>(v, images, macro);
+    if (sets_.size() < kSets) {
+      sets_.push_back(fresh);
+    } else if (room != nullptr) {
+      *room = fresh;  // a free set of another kind
+    }
+    return fresh;
+  }
+
+ private:
+  // A caller typically holds the last step's result, and the Python
+  // wrapper the observations before it: a third set lets a step loop
+  // reuse its arrays, a fourth covers a started step.
+  static constexpr std::size_t kSets = 4;
+  std::vector<std::shared_ptr<BatchArrays>> sets_;
+};
+
 bool image_observations(const std::string& observation) {
   if (observation != "vector" && observation != "image") {
     throw py::value_error("observation must be 'vector' or 'image', got '" + observation + "'");
@@ -228,13 +277,14 @@ bool image_observations(const std::string& observation) {
 struct BoundVectorEnv {
   // Declared first, so destroyed last: the env finishes a started step,
   // which writes into these arrays, before it goes.
-  std::unique_ptr<BatchArrays> sent;
+  BatchPool pool;
+  std::shared_ptr<BatchArrays> sent;
   std::unique_ptr<env::VectorEnv> v;
 };
 
 /// A step's (observations, rewards, terminated, truncated, info).
-py::tuple step_tuple(const BatchArrays& batch, bool macro) {
-  return py::make_tuple(batch.observation(), batch.rewards, batch.terminated, batch.truncated, batch.info(macro));
+py::tuple step_tuple(const BatchArrays& batch) {
+  return py::make_tuple(batch.observation(), batch.rewards, batch.terminated, batch.truncated, batch.info());
 }
 
 /// Checks a step's actions and seeds, and steps the envs with the GIL
@@ -349,7 +399,7 @@ void bind_vector_env(py::module_& m) {
               py::gil_scoped_release release;
               v.reset(seed_span, {flags.data(), v.size()}, batch.outputs);
             }
-            return py::make_tuple(batch.observation(), batch.info(false));
+            return py::make_tuple(batch.observation(), batch.info());
           },
           "seeds"_a, "mask"_a = py::none(), "observation"_a = "vector",
           "Resets env i with seeds[i] (uint64, shape (N,)); with a bool `mask`, only the envs where it is True "
@@ -365,9 +415,9 @@ void bind_vector_env(py::module_& m) {
               throw py::value_error("step() takes wheel speeds, in velocity mode; this VectorEnv is in macro mode: "
                                     "use step_macro()");
             }
-            BatchArrays batch(*b.v, image_observations(observation), false);
-            step_envs(*b.v, actions, autoreset_seeds, batch, /*started=*/false);
-            return step_tuple(batch, false);
+            const auto batch = b.pool.take(*b.v, image_observations(observation), false);
+            step_envs(*b.v, actions, autoreset_seeds, *batch, /*started=*/false);
+            return step_tuple(*batch);
           },
           "actions"_a, "autoreset_seeds"_a, "observation"_a = "vector",
           "Velocity mode: float actions of shape (N, 2); env i steps, or, where its last step ended the episode, "
@@ -381,9 +431,9 @@ void bind_vector_env(py::module_& m) {
             if (!macro_mode(*b.v)) {
               throw py::value_error("step_macro() is for macro mode; this VectorEnv is in velocity mode: use step()");
             }
-            BatchArrays batch(*b.v, image_observations(observation), true);
-            step_envs(*b.v, actions, autoreset_seeds, batch, /*started=*/false);
-            return step_tuple(batch, true);
+            const auto batch = b.pool.take(*b.v, image_observations(observation), true);
+            step_envs(*b.v, actions, autoreset_seeds, *batch, /*started=*/false);
+            return step_tuple(*batch);
           },
           "actions"_a, "autoreset_seeds"_a, "observation"_a = "vector",
           "Macro mode: integer actions of shape (N,) in [0, action_count); otherwise as step(), with info also "
@@ -393,7 +443,7 @@ void bind_vector_env(py::module_& m) {
           [](BoundVectorEnv& b, const py::handle& actions, const py::handle& autoreset_seeds,
              const std::string& observation) {
             check_not_sent(b, "send");
-            auto batch = std::make_unique<BatchArrays>(*b.v, image_observations(observation), macro_mode(*b.v));
+            auto batch = b.pool.take(*b.v, image_observations(observation), macro_mode(*b.v));
             step_envs(*b.v, actions, autoreset_seeds, *batch, /*started=*/true);
             b.sent = std::move(batch);
           },
@@ -406,9 +456,9 @@ void bind_vector_env(py::module_& m) {
             if (!b.sent) {
               throw std::runtime_error("recv() without a step started by send()");
             }
-            const std::unique_ptr<BatchArrays> batch = std::move(b.sent);
+            const std::shared_ptr<BatchArrays> batch = std::move(b.sent);
             finish(*b.v);
-            return step_tuple(*batch, macro_mode(*b.v));
+            return step_tuple(*batch);
           },
           "Waits for the step send() started (this thread helps) and returns what step() or step_macro() would.")
       .def_property_readonly(

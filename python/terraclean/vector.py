@@ -177,7 +177,10 @@ class TerritoryCleaningVectorEnv(gymnasium.vector.VectorEnv):
         self._generators: list[np.random.Generator | None] = [None] * self.num_envs
         self._autoreset_seeds = np.zeros(self.num_envs, dtype=np.uint64)
         self._autoreset_envs: list[int] = []  # the envs that the next step resets
+        # Every env's mask, shared by the info keys of every step that reset
+        # no env: read-only, so that no caller can change another's.
         self._everyone = np.ones(self.num_envs, dtype=np.bool_)
+        self._everyone.flags.writeable = False
         self._observations: np.ndarray | None = None
         self._sent: list[int] | None = None  # between send() and recv(): the envs that step resets
         self.step_timing: dict[str, np.ndarray] = {}
@@ -289,8 +292,8 @@ class TerritoryCleaningVectorEnv(gymnasium.vector.VectorEnv):
             info = self._vector_info(info, self._everyone, stepped)
         else:  # the common case, made fast: every env has every key
             everyone = self._everyone
-            info = {name: (values if name is key else everyone.copy())
-                    for key, values in info.items() for name in (key, _MASK_NAMES.get(key) or f"_{key}")}
+            for key in tuple(info):
+                info[_MASK_NAMES.get(key) or f"_{key}"] = everyone
         self._autoreset_envs = self._core.autoreset_envs
         self._observations = observations
         return observations, rewards, terminated, truncated, info

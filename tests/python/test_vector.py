@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import copy
 import os
 import warnings
 
@@ -112,6 +113,38 @@ def test_observations_lie_in_their_space_and_arrays_are_fresh():
         assert terminated.dtype == np.bool_ and truncated.dtype == np.bool_
         assert not np.shares_memory(observation, previous)
         previous = observation
+
+
+def test_results_the_caller_holds_are_never_written_again():
+    # The core writes a step into arrays that nobody holds any more: what a
+    # caller keeps (whole results, single arrays, views of them) must stay
+    # as it was, while the arrays let go are taken again.
+    envs = TerritoryCleaningVectorEnv(4, scenario=SHORT_RINGS, num_threads=2)
+    envs.reset(seed=5)
+    envs.action_space.seed(5)
+    kept = []
+    for k in range(120):
+        if k % 2:
+            envs.send(envs.action_space.sample())
+            result = envs.recv()
+        else:
+            result = envs.step(envs.action_space.sample())
+        observation, reward, terminated, truncated, info = result
+        if k % 7 == 0:
+            kept.append((result, copy.deepcopy(result)))
+        elif k % 5 == 0:
+            kept.append((observation[1:3], observation[1:3].copy()))  # a view outlives its base
+        elif k % 3 == 0:
+            kept.append((info["sim_time"], info["sim_time"].copy()))
+    for held, snapshot in kept:
+        if isinstance(held, tuple):
+            for now, then in zip(held[:4], snapshot[:4]):
+                np.testing.assert_array_equal(now, then)
+            assert held[4].keys() == snapshot[4].keys()
+            for key in held[4]:
+                np.testing.assert_array_equal(held[4][key], snapshot[4][key])
+        else:
+            np.testing.assert_array_equal(held, snapshot)
 
 
 def test_matches_gymnasiums_sync_vector_env_across_autoresets():
