@@ -5,7 +5,7 @@ single env, in the same run: random actions, no rendering, episodes reset as
 they end.
 
     .venv/bin/pip install ".[bench]"      # Box2D and pygame for LunarLander
-    .venv/bin/python bench/env_throughput.py [--steps 20000] [--repeats 5]
+    .venv/bin/python bench/env_throughput.py [--steps 50000] [--repeats 5]
                                              [--num-envs 8] [--threads 2]
 
 Prints the median steps per second of each and their ratios:
@@ -137,7 +137,7 @@ def policy_loop_rates(num_envs: int, threads: int, steps: int, seed: int) -> tup
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--steps", type=int, default=20000)
+    parser.add_argument("--steps", type=int, default=50000)
     parser.add_argument("--repeats", type=int, default=5)
     parser.add_argument("--num-envs", type=int, default=8, help="envs in each vector env (default 8)")
     parser.add_argument("--threads", type=int, default=2, help="C++ threads of the native vector env (default 2)")

@@ -125,6 +125,45 @@ TEST(RenderObservationImage, LooksLikeTheRendererAtOtherSizes) {
   }
 }
 
+/// Images drawn one after another, as an episode draws them (objects that
+/// stand still, one pushed, one moved and put back, all moved at once, a
+/// box turned), are byte for byte what a new ObservationImage draws for
+/// the same state: the kept object layer never shows a stale object.
+TEST(RenderObservationImage, KeptObjectsGiveTheSameImageAsAWholeDraw) {
+  scenario::Rng rng(11);
+  for (const char* name : {"kegelring", "bench-push", "fig9"}) {
+    const scenario::Scenario s = scenario::load_scenario(name);
+    const ObservationImage kept(s, 96, 96);
+    std::vector<std::uint8_t> ours(kept.size());
+    std::vector<std::uint8_t> whole(kept.size());
+    std::vector<ObjectPlacement> objects = placements(s, 0.0, rng);
+    scenario::Pose robot = s.robot.pose;
+    for (int k = 0; k < 60; ++k) {
+      const std::size_t n = objects.size();
+      const std::size_t pushed = static_cast<std::size_t>(k / 6) % n;
+      if (k % 6 < 3) {
+        objects[pushed].position += Vec2(0.01, 0.004);  // pushed for three images, then at rest
+        objects[pushed].angle += 0.1;
+      }
+      if (k % 17 == 5) {
+        const ObjectPlacement was = objects[0];
+        objects[0].position += Vec2(0.05, 0.0);
+        kept.draw(objects, robot, ours);
+        objects[0] = was;  // back where the layer had it
+      }
+      if (k % 23 == 11) {
+        objects = placements(s, 0.3, rng);
+      }
+      robot.heading += 0.2;
+      robot.position += Vec2(0.003, -0.002);
+      kept.draw(objects, robot, ours);
+      const ObservationImage fresh(s, 96, 96);
+      fresh.draw(objects, robot, whole);
+      ASSERT_EQ(ours, whole) << name << ", image " << k;
+    }
+  }
+}
+
 TEST(RenderObservationImage, BadSizesAndCountsAreNamed) {
   const scenario::Scenario s = scenario::load_scenario("kegelring");
   EXPECT_THROW(ObservationImage(s, 8, 96), std::invalid_argument);

@@ -104,6 +104,52 @@ void for_each_pixel(std::span<std::uint8_t> rgb, int width, const PixelBox& box,
   }
 }
 
+/// Calls paint(pixel, centre) for the pixels of `box` whose centres [px]
+/// lie in a rectangle centred on `centre` with half sides `half` along
+/// `axis` and across it (all in pixels), row by row: each row only over the
+/// columns the rectangle crosses, with a pixel to spare on either side, so
+/// that a thin or turned shape costs its area and not its bounding box's.
+template <class Paint>
+void for_each_pixel_in_rect(std::span<std::uint8_t> rgb, int width, const PixelBox& box, const Vec2& centre,
+                            const Vec2& axis, const Vec2& half, const Paint& paint) {
+  // |(q - centre) . axis| <= half.x and |cross(axis, q - centre)| <= half.y
+  // are, along a row, each an interval of x (or the whole row, or none).
+  constexpr double kFlat = 1e-9;
+  const auto interval = [](double slope, double offset, double limit, double& lo, double& hi) {
+    // |slope x + offset| <= limit
+    if (std::abs(slope) < kFlat) {
+      if (std::abs(offset) > limit) {
+        lo = 1.0;
+        hi = 0.0;
+      }
+      return;
+    }
+    double a = (-limit - offset) / slope;
+    double b = (limit - offset) / slope;
+    if (a > b) {
+      std::swap(a, b);
+    }
+    lo = std::max(lo, a);
+    hi = std::min(hi, b);
+  };
+  for (int y = box.y0; y < box.y1; ++y) {
+    const double dy = y + 0.5 - centre.y();
+    double lo = -1e9;
+    double hi = 1e9;
+    interval(axis.x(), dy * axis.y(), half.x(), lo, hi);
+    interval(-axis.y(), dy * axis.x(), half.y(), lo, hi);
+    if (lo > hi) {
+      continue;
+    }
+    const int x0 = std::max(box.x0, static_cast<int>(std::floor(centre.x() + lo - 0.5)) - 1);
+    const int x1 = std::min(box.x1, static_cast<int>(std::ceil(centre.x() + hi - 0.5)) + 2);
+    std::uint8_t* row = rgb.data() + static_cast<std::size_t>(y) * width * 3;
+    for (int x = x0; x < x1; ++x) {
+      paint(row + 3 * x, Vec2(x + 0.5, y + 0.5));
+    }
+  }
+}
+
 /// Signed distance [px] from `q` to a rectangle centred on `centre` with
 /// half sides `half` along `axis` and across it (all in pixels).
 inline double rect_distance(const Vec2& q, const Vec2& centre, const Vec2& axis, const Vec2& half) {
@@ -305,16 +351,38 @@ void ObservationImage::draw(std::span<const ObjectPlacement> objects, const scen
     throw std::invalid_argument("ObservationImage::draw: the image must hold " + std::to_string(background_.size()) +
                                 " bytes, got " + std::to_string(image.size()));
   }
-  std::copy(background_.begin(), background_.end(), image.begin());
+  // The objects that stood still since the last image, from the first on,
+  // belong in the layer; the layer stays as it is while it holds no more
+  // than those (at the placements they have now), and is drawn again when
+  // it holds a moved one or when more have come to rest.
+  std::size_t resting = 0;
+  if (last_objects_.size() == objects.size()) {
+    while (resting < objects.size() && objects[resting] == last_objects_[resting]) {
+      ++resting;
+    }
+  }
+  const std::size_t layered = layer_objects_.size();
+  const bool layer_holds_moved = !std::equal(layer_objects_.begin(), layer_objects_.end(), objects.begin());
+  if (layer_.empty() || layer_holds_moved || resting > layered) {
+    layer_ = background_;
+    draw_objects(objects, 0, resting, layer_);
+    layer_objects_.assign(objects.begin(), objects.begin() + static_cast<std::ptrdiff_t>(resting));
+  }
+  last_objects_.assign(objects.begin(), objects.end());
+
+  std::copy(layer_.begin(), layer_.end(), image.begin());
+  draw_objects(objects, layer_objects_.size(), objects.size(), image);
+  draw_robot(robot, image);
+}
+
+void ObservationImage::draw_objects(std::span<const ObjectPlacement> objects, std::size_t first, std::size_t last,
+                                    std::span<std::uint8_t> image) const {
   const PixelBox all{0, 0, width_, height_};
   // Canvas's thickness and dash rules count whole pixels of the picture
   // before it is scaled into the image.
   const double shrink = shrink_;
-  const int thin_whole = thin_whole_;
-  const double thin = thin_whole * shrink;
-  const double half_thin = 0.5 * thin;
-
-  for (std::size_t i = 0; i < shapes_.size(); ++i) {
+  const double half_thin = 0.5 * thin_whole_ * shrink;
+  for (std::size_t i = first; i < last; ++i) {
     const Shape& shape = shapes_[i];
     const Vec2 centre = to_pixel(objects[i].position);
     const double radius = shape.radius * scale_;
@@ -323,10 +391,11 @@ void ObservationImage::draw(std::span<const ObjectPlacement> objects, const scen
       const Vec2 half = 0.5 * scale_ * shape.size;
       const Rgb fill = rgb(palette::kBox);
       const Rgb edge = rgb(palette::kBoxEdge);
-      for_each_pixel(image, width_, around_rect(centre, axis, half, half_thin + 0.5, all),
-                     [&](std::uint8_t* pixel, const Vec2& q) {
-                       paint_outlined(pixel, rect_distance(q, centre, axis, half), fill, edge, half_thin);
-                     });
+      const Vec2 reach(half_thin + 0.5, half_thin + 0.5);
+      for_each_pixel_in_rect(image, width_, around_rect(centre, axis, half, reach.x(), all), centre, axis,
+                             half + reach, [&](std::uint8_t* pixel, const Vec2& q) {
+                               paint_outlined(pixel, rect_distance(q, centre, axis, half), fill, edge, half_thin);
+                             });
       if (radius / shrink >= palette::kMinDashedRadiusPx) {
         ring(image, width_, all, centre, radius, 1.0 * shrink, palette::dash_count(radius / shrink, 1), edge);
       }
@@ -334,7 +403,16 @@ void ObservationImage::draw(std::span<const ObjectPlacement> objects, const scen
       outlined_disc(image, width_, all, centre, radius, rgb(palette::kCan), rgb(palette::kCanEdge), half_thin);
     }
   }
+}
 
+void ObservationImage::draw_robot(const scenario::Pose& robot, std::span<std::uint8_t> image) const {
+  const PixelBox all{0, 0, width_, height_};
+  // Canvas's thickness and dash rules count whole pixels of the picture
+  // before it is scaled into the image.
+  const double shrink = shrink_;
+  const int thin_whole = thin_whole_;
+  const double thin = thin_whole * shrink;
+  const double half_thin = 0.5 * thin;
   const Vec2 centre = to_pixel(robot.position);
   const double maneuver = maneuver_radius_ * scale_;
   ring(image, width_, all, centre, maneuver, thin, palette::dash_count(maneuver / shrink, thin_whole),
@@ -343,8 +421,9 @@ void ObservationImage::draw(std::span<const ObjectPlacement> objects, const scen
   const Vec2 half = 0.5 * scale_ * Vec2(footprint_.length, footprint_.width);
   const Rgb body = rgb(palette::kRobot);
   const Rgb body_edge = rgb(palette::kRobotEdge);
-  for_each_pixel(image, width_, around_rect(centre, axis, half, half_thin + 0.5, all),
-                 [&](std::uint8_t* pixel, const Vec2& q) {
+  const Vec2 edge_reach(half_thin + 0.5, half_thin + 0.5);
+  for_each_pixel_in_rect(image, width_, around_rect(centre, axis, half, edge_reach.x(), all), centre, axis,
+                         half + edge_reach, [&](std::uint8_t* pixel, const Vec2& q) {
     paint_outlined(pixel, rect_distance(q, centre, axis, half), body, body_edge, half_thin);
   });
 
@@ -363,8 +442,15 @@ void ObservationImage::draw(std::span<const ObjectPlacement> objects, const scen
   const Rgb heading = rgb(palette::kHeading);
   const Vec2 low = centre.cwiseMin(tip);
   const Vec2 high = centre.cwiseMax(tip);
-  for_each_pixel(image, width_, around(low, high, std::max(shaft_half, 0.6 * head) + 0.5, all),
-                 [&](std::uint8_t* pixel, const Vec2& q) {
+  // The arrow lies in a rectangle from half a shaft behind the centre to the
+  // tip, as wide as the head; a pixel and a half to spare covers the
+  // coverage's half pixel and the head's sharp corners.
+  const double arrow_reach = std::max(shaft_half, 0.6 * head) + 0.5;
+  const double behind = shaft_half + 1.5;
+  const double ahead = reach + 1.5;
+  for_each_pixel_in_rect(image, width_, around(low, high, arrow_reach, all),
+                         centre + 0.5 * (ahead - behind) * axis, axis,
+                         Vec2(0.5 * (ahead + behind), arrow_reach + 1.0), [&](std::uint8_t* pixel, const Vec2& q) {
     const double shaft = segment_distance(q, centre, shaft_end) - shaft_half;
     const double sd = std::min(shaft, triangle.distance(q));
     blend(pixel, heading, coverage(sd));
