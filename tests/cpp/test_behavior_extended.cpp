@@ -41,15 +41,15 @@ scenario::Scenario closed_ring(std::uint64_t seed) {
   return scenario::generate(options);
 }
 
-/// The first of the tight clusters, from seed `from` on, that no push or
-/// relocation meeting the conditions can touch (the extended plan is
-/// impossible with nothing to search).
-scenario::Scenario locked_cluster(std::uint64_t from) {
+/// The first ring, from seed `from` on, so tight (edge gaps of 2 cm, under
+/// a tenth of 2 R_MR) that no push or relocation meeting the conditions can
+/// touch it from outside (the extended plan is impossible with nothing to
+/// search).
+scenario::Scenario locked_ring(std::uint64_t from) {
   scenario::GeneratorOptions options;
-  options.layout = scenario::Layout::cluster;
-  options.clusters = 1;
-  options.cluster_size = 7;
-  options.gap_fraction = 0.25;
+  options.layout = scenario::Layout::ring;
+  options.objects = 9;
+  options.ring_gap = 0.02;
   options.territory_size = 0.5;
   options.robot_gap = 0.02;
   options.time_limit = 300.0;
@@ -63,7 +63,7 @@ scenario::Scenario locked_cluster(std::uint64_t from) {
       return layout;
     }
   }
-  throw std::logic_error("no locked cluster among 50 seeds");
+  throw std::logic_error("no locked ring among 50 seeds");
 }
 
 TEST(ExtendedExecutive, ClearsThePapersExamplesInTheSimulator) {
@@ -133,15 +133,15 @@ TEST(ExtendedExecutive, RelocationsClearARingInTheClosedLoop) {
   EXPECT_EQ(run.pushes_unchecked, 0u);
 }
 
-TEST(ExtendedExecutive, ALockedClusterNeedsContactPushes) {
-  const scenario::Scenario cluster = locked_cluster(0);
+TEST(ExtendedExecutive, ALockedRingNeedsContactPushes) {
+  const scenario::Scenario ring = locked_ring(0);
   SimulateOptions strict = policy("extended");
   strict.executive.contact_pushes = 0;
-  const RunResult stopped = simulate(cluster, strict);
+  const RunResult stopped = simulate(ring, strict);
   EXPECT_EQ(stopped.outcome, RunOutcome::impossible) << "no push meets the conditions: the paper's answer";
   EXPECT_EQ(stopped.pushes_unchecked, 0u);
 
-  const RunResult run = simulate(cluster, policy("extended"));
+  const RunResult run = simulate(ring, policy("extended"));
   ASSERT_EQ(run.outcome, RunOutcome::cleared) << run.reason << "\n" << summarize(run);
   EXPECT_GE(run.pushes_unchecked, 1u);
   EXPECT_LE(run.pushes_unchecked, policy_config("extended").contact_pushes);
@@ -150,9 +150,9 @@ TEST(ExtendedExecutive, ALockedClusterNeedsContactPushes) {
 }
 
 TEST(ExtendedExecutive, TheSameRunEveryTime) {
-  const scenario::Scenario cluster = locked_cluster(10);
-  RunResult first = simulate(cluster, policy("extended"));
-  RunResult second = simulate(cluster, policy("extended"));
+  const scenario::Scenario ring = locked_ring(10);
+  RunResult first = simulate(ring, policy("extended"));
+  RunResult second = simulate(ring, policy("extended"));
   first.wall_time = second.wall_time = 0.0;
   EXPECT_EQ(dump_run(first), dump_run(second));
 }

@@ -333,6 +333,11 @@ std::optional<std::size_t> Env::primitive_action(const planning::PlannerConfig& 
   const planning::World world = planning_world(objects, robot);
   planning::PlannerConfig at_step = search;
   at_step.angle_step = config_.executive.planner.angle_step;  // the sectors' rotations
+  if (config_.macro_actions == MacroActions::extended) {
+    // Relocations the actions have: v1's headings and distances.
+    at_step.extended.relocation_headings = kV1RelocationHeadings;
+    at_step.extended.relocation_distances = kV1RelocationDistances;
+  }
   const planning::Decision decision = macro_->primitive(at_step).next_push(world, robot);
   if (!decision.push) {
     if (search.algorithm == planning::Algorithm::extended && contact_allowed()) {

@@ -12,10 +12,12 @@
 /// has one) is exactly what the action of its bin does, and a bin is masked
 /// in exactly when some rotation of its sector works.
 ///
-/// With MacroActions::extended, relocation bins are sectors of the
-/// planner's relocation headings (relocation_headings of them, evenly from
-/// T_min) in the same way, and a contact action pushes along its bin's
-/// centre.
+/// With MacroActions::extended, relocation bins are sectors of
+/// kV1RelocationHeadings relocation headings (evenly from T_min) in the
+/// same way, one kind per distance of kV1RelocationDistances, and a contact
+/// action pushes along its bin's centre. These are v1's own, not the
+/// planner's defaults (which may change): its action space, and what each
+/// action does, stay those its saved models were trained on.
 
 #include <cmath>
 #include <cstddef>
@@ -30,6 +32,11 @@
 
 namespace terraclean::env {
 
+/// TerritoryCleaningMacro-v1's relocations: headings from T_min, and the
+/// distances of its relocation kinds as multiples of R_MR.
+inline constexpr std::size_t kV1RelocationHeadings = 24;
+inline const std::vector<double> kV1RelocationDistances{0.25, 0.5, 1.0, 3.0};
+
 class Env::Macro {
  public:
   explicit Macro(const EnvConfig& config)
@@ -37,16 +44,14 @@ class Env::Macro {
         bin_step_(2.0 * std::numbers::pi / static_cast<double>(config.direction_bins)),
         sectors_(config.direction_bins),
         relocation_sectors_(config.direction_bins),
-        distances_(config.macro_actions == MacroActions::extended
-                       ? config.executive.planner.extended.relocation_distances
-                       : std::vector<double>{}),
+        distances_(config.macro_actions == MacroActions::extended ? kV1RelocationDistances : std::vector<double>{}),
         planner_(config.executive.planner),
         primitive_(config.executive.planner) {
     for (const double rotation : planning::rotation_order(config.executive.planner.angle_step)) {
       sectors_[bin(rotation)].push_back(rotation);
     }
-    const std::size_t headings = config.executive.planner.extended.relocation_headings;
-    for (const double rotation : planning::rotation_order(2.0 * std::numbers::pi / static_cast<double>(headings))) {
+    for (const double rotation :
+         planning::rotation_order(2.0 * std::numbers::pi / static_cast<double>(kV1RelocationHeadings))) {
       relocation_sectors_[bin(rotation)].push_back(rotation);
     }
   }

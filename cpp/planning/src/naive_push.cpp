@@ -54,7 +54,7 @@ Push contact_push(const World& world, const scenario::Robot& robot, std::size_t 
   const auto corridor = corridor_along(world.territory, disc, heading, robot.maneuver_radius);
   push.corridor_width = corridor_width(disc.radius, robot.maneuver_radius);
   push.corridor_length = corridor ? corridor->length : 0.0;
-  const PushingRobot pusher{robot.circumradius(), 0.5 * robot.footprint.length};
+  const PushingRobot pusher{robot.circumradius(), 0.5 * robot.footprint.length, 0.5 * robot.footprint.width};
   if (const auto pushed = kinematic_push(world.territory, disc, u, push.start, pusher)) {
     push.object_final = pushed->object_final;
     push.robot_final = pushed->robot_final;

@@ -11,7 +11,7 @@ void PlanningState::reset(const geometry::ConvexRegion& territory, std::span<con
   robot_ = robot;
   position_ = robot.pose.position;
   heading_ = robot.pose.heading;
-  pusher_ = {robot.circumradius(), 0.5 * robot.footprint.length};
+  pusher_ = {robot.circumradius(), 0.5 * robot.footprint.length, 0.5 * robot.footprint.width};
   ids_.clear();
   by_id_.clear();
   discs_.clear();

@@ -81,11 +81,12 @@ OutCandidate examine_out(PlanningState& state, std::size_t i, double minimal, do
   note_blockers(result.blockers, crowding, enough);
   // Beyond the paper: the robot's body on its way from the start place to
   // the object, where neither F_MR nor the corridor covers it, meets no
-  // other object either; so the robot ends the push where a path can start.
+  // other object either. Heading along u, the body is the footprint's width
+  // across the axis (its circumscribed circle, turning, stays in F_MR).
   if (result.blockers.size() < enough) {
     crowding.clear();
     state.index().visit_meeting(
-        geometry::OrientedRect::from_axis(start, disc.center, 2.0 * state.pusher().body_radius), i,
+        geometry::OrientedRect::from_axis(start, disc.center, 2.0 * state.pusher().half_width), i,
         [&](std::size_t j) {
           crowding.push_back(j);
           return crowding.size() >= enough;
@@ -148,6 +149,10 @@ bool complete_out(PlanningState& state, OutCandidate& candidate) {
     valid = !sweep_meets_others(state, carried_discs[k].center, travel.carried[k], carried_discs[k].radius,
                                 candidate.object, candidate.carried, scratch);
   }
+  // The robot ends where it can turn and a path can start: its
+  // circumscribed circle there meets no object that stays.
+  valid = valid && !sweep_meets_others(state, pushed->robot_final, pushed->robot_final, state.pusher().body_radius,
+                                       candidate.object, candidate.carried, scratch);
   if (!valid) {
     candidate.clear = false;
     candidate.failure = FailureReason::no_clear_corridor;
@@ -184,7 +189,7 @@ std::optional<Push> examine_relocation(PlanningState& state, std::size_t i, doub
   const Disc maneuver_area{start, maneuver};
   if (!territory.contains_disc(maneuver_area) || state.index().disc_meets(maneuver_area, i) ||
       state.index().rectangle_meets(
-          geometry::OrientedRect::from_axis(start, disc.center, 2.0 * state.pusher().body_radius), i)) {
+          geometry::OrientedRect::from_axis(start, disc.center, 2.0 * state.pusher().half_width), i)) {
     farther_fails = true;
     return std::nullopt;
   }

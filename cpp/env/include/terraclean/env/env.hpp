@@ -46,8 +46,8 @@ enum class MacroActions {
   out,
   /// TerritoryCleaningMacro-v1: K D (R + 2) actions in R + 2 kinds, action
   /// a = (slot (R + 2) + kind) D + bin: kind 0 out or group pushes under the
-  /// extended planner's conditions; kinds 1..R relocations by each of the
-  /// planner's relocation_distances (times R_MR), for objects with no out
+  /// extended planner's conditions; kinds 1..R relocations by 0.25, 0.5, 1
+  /// and 3 R_MR (R = 4, v1's own; src/macro.hpp), for objects with no out
   /// push; kind R + 1 contact pushes, with none of the conditions checked,
   /// only where no out or group push exists and at most
   /// executive.contact_pushes times an episode.

@@ -19,6 +19,7 @@ using geometry::Vec2;
 struct PushingRobot {
   double body_radius = 0.0;  ///< Circumscribed radius of the footprint, rho [m].
   double nose = 0.0;         ///< From the robot's centre to its front face, half the footprint length [m].
+  double half_width = 0.0;   ///< Half the footprint's width, across its heading [m].
 };
 
 /// Final positions of one push.

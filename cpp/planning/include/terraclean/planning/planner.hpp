@@ -56,12 +56,14 @@ struct ExtendedConfig {
   /// The relocation search, when no out or group push exists:
   std::size_t max_depth = 3;              ///< Relocations in a row it looks ahead, >= 1.
   std::size_t max_nodes = 400;            ///< States it examines per decision, >= 1.
-  std::size_t relocation_headings = 24;   ///< Headings tried per object, evenly spaced from T_min, >= 1.
+  /// Headings tried per object, evenly spaced from T_min, >= 1: every
+  /// 5 degrees, as the rotating search's corridors. In tight clusters and
+  /// rings only a few degrees of heading leave the start place free.
+  std::size_t relocation_headings = 72;
   /// Distances tried per heading, as multiples of R_MR, increasing, > 0.
   /// The short ones open tight clusters: there, every legal relocation
-  /// moves its object less than R_MR (62 of 80 held-out hard layouts
-  /// planned, against 48 with 1, 2, 3 and 4.5 R_MR).
-  std::vector<double> relocation_distances{0.25, 0.5, 1.0, 3.0};
+  /// moves its object less than R_MR.
+  std::vector<double> relocation_distances{0.1, 0.25, 0.5, 1.0, 3.0};
   std::size_t tests_per_state = 48;       ///< Relocations of one state tested for what they unlock, >= 1.
   std::size_t beam = 6;                   ///< States kept for the next relocation when none unlocks a push, >= 1.
   /// Plan-wide bounds: relocations of one object, and in all (0: three per object on the territory).

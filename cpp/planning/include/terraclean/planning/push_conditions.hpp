@@ -12,15 +12,17 @@
 ///   the start place lies inside and meets no other object; the push is
 ///   valid under the kinematic model (the robot's centre stays inside, and
 ///   each carried object's sweep to its final place meets no other object).
-///   Beyond the paper, the robot's circumscribed circle swept from the start
-///   place to c_i, which neither F_MR nor the corridor covers, meets no other
-///   object, so that the robot never ends a push where no path can start.
+/// - Beyond the paper, for every kind: the robot's body (its footprint,
+///   heading along u) on its way from the start place to c_i, the band
+///   between F_MR and the corridor that neither covers, meets no other
+///   object; and the robot ends where a path can start: after an out or
+///   group push its circumscribed circle at robot_final meets no object
+///   that stays.
 /// - A relocation of i by a distance d along u: its corridor from c_i to
 ///   c_i + d u meets no other object; the object's final disc lies inside
 ///   and meets no other object; F_MR at the start place lies inside and
-///   meets no other object, and so does the robot's sweep to c_i, as above;
-///   after the push, F_MR at robot_final lies inside and meets no other
-///   object.
+///   meets no other object, and so does the body band, as above; after the
+///   push, F_MR at robot_final lies inside and meets no other object.
 
 #include <cstddef>
 #include <optional>
