@@ -24,8 +24,8 @@ checked):
 A layout with no such candidate is locked: no plan whose pushes all meet the
 conditions can start, at this resolution, whatever the search. Each is
 counted twice: under the paper's conditions alone, and with the rule the
-planner adds beyond them (the robot's way from S to the object, a band
-2 rho wide, clear of other objects; docs/planning.md). Circle territories
+planner adds beyond them (the robot's way from S to the object, a band as
+wide as its footprint, clear of other objects; docs/planning.md). Circle territories
 only (the hard sweep's); a plan stuck after some pushes is listed, not
 examined.
 """
@@ -33,7 +33,6 @@ examined.
 from __future__ import annotations
 
 import argparse
-import math
 
 import numpy as np
 
@@ -51,7 +50,7 @@ def candidates(scenario: terraclean.Scenario, step_degrees: float, body_band: bo
     centre, radius_t = np.array(circle["center"], dtype=float), float(circle["radius"])
     r_mr = float(data["robot"]["maneuver_radius"])
     footprint = data["robot"]["footprint"]
-    rho = math.hypot(footprint["length"], footprint["width"]) / 2.0
+    half_width = footprint["width"] / 2.0
     positions = np.array([o["position"] for o in data["objects"]], dtype=float) - centre
     radii = np.array([o["radius"] for o in data["objects"]], dtype=float)
     angles = np.radians(np.arange(0.0, 360.0, step_degrees))
@@ -67,11 +66,11 @@ def candidates(scenario: terraclean.Scenario, step_degrees: float, body_band: bo
         clear = (np.linalg.norm(start[:, None, :] - oc[None], axis=2) >= r_mr + orad[None]).all(axis=1)
         free = inside & clear
         if body_band:
-            # The robot's way from S to the object, a band 2 rho wide (the project's rule beyond the paper).
+            # The robot's way from S to the object, a band as wide as its footprint (the project's rule beyond the paper).
             along = ((oc - c) @ u.T).T + (r + r_mr)  # (H, M): offsets from S along u
             across = np.abs(((oc - c) @ np.stack([-u[:, 1], u[:, 0]], axis=1).T).T)
             dx = np.maximum(np.maximum(-along, 0.0), along - (r + r_mr))
-            dy = np.maximum(across - rho, 0.0)
+            dy = np.maximum(across - half_width, 0.0)
             free &= ~(np.hypot(dx, dy) < orad).any(axis=1)
         counts["start_free"] += int(free.sum())
         if not free.any():
@@ -137,7 +136,7 @@ def main() -> int:
     print(f"\n{total} layouts; the extended plan clears {total - impossible}. Of the {impossible} it does not, "
           f"with no first push meeting the necessary conditions at {args.step_degrees} degrees: "
           f"{locked[False]} under the paper's conditions alone, {locked[True]} with the project's body band "
-          "(the robot's way from its start place to the object, 2 rho wide, clear of other objects)")
+          "(the robot's way from its start place to the object, as wide as its footprint, clear of other objects)")
     return 0
 
 
