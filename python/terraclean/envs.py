@@ -108,9 +108,9 @@ class TerritoryCleaningEnv(gymnasium.Env):
     - kind 0: an out or group push under the extended planner's conditions
       (group pushes carry objects out ahead of the pushed one); of the
       sector's corridors that qualify, the one of least estimated time;
-    - kinds 1 .. R: a relocation of the object by each of the planner's
-      R = 4 distances (0.25, 0.5, 1 and 3 R_MR), along the first of the
-      planner's 24 relocation headings in the bin's sector that qualifies,
+    - kinds 1 .. R: a relocation of the object by each of v1's R = 4
+      distances (0.25, 0.5, 1 and 3 R_MR), along the first of v1's 24
+      relocation headings (every 15 degrees) in the bin's sector that qualifies,
       leaving the object on the territory; open only for an object that no
       out push can take;
     - kind R + 1: a contact push along the bin's centre with no condition
