@@ -97,18 +97,28 @@ TEST(RunReport, ReplaysARunFromPixelsWithTheConditionsItRecords) {
   EXPECT_THROW(report_of_simulation(old, "run.json", scenario, 5), std::invalid_argument);
 }
 
+/// A control log's start record, of a 30 Hz run on "ring".
+constexpr const char* kStartLine =
+    R"({"type":"start","time":0,"mono":1,"scenario":"ring","camera":"c","robot":"udp://x:1","rate":30})";
+
+/// Writes control-log frame `index` (at 30 frames a second): the 0.5 m
+/// circle and one can `id` at `position` [m], inside while its centre is.
+void write_frame(std::ostream& log, int index, const char* id, const geometry::Vec2& position) {
+  const bool inside = position.norm() < 0.5;
+  log << R"({"type":"frame","time":)" << index / 30.0 << R"(,"mono":1,"index":)" << index
+      << R"(,"frame_time":0,"detections":{"format":"terraclean-detections","version":1,)"
+      << R"("territory":{"circle":{"center":[0,0],"radius":0.5}},"objects":[{"id":")" << id << R"(","position":[)"
+      << position.x() << "," << position.y() << R"(],"radius":0.035,"inside":)" << (inside ? "true" : "false")
+      << R"(}],"robot":{"pose":[0,0,0],"stale":false,"age":0},"robot_lost":false}})" << '\n';
+}
+
 TEST(RunReport, ReadsAControlLog) {
   const std::filesystem::path path = std::filesystem::path(::testing::TempDir()) / "control-log.jsonl";
   {
     std::ofstream log(path);
-    log << R"({"type":"start","time":0,"mono":1,"scenario":"ring","camera":"c","robot":"udp://x:1","rate":30})" << '\n';
+    log << kStartLine << '\n';
     for (int i = 0; i < 30; ++i) {
-      const bool out = i >= 20;
-      log << R"({"type":"frame","time":)" << i / 30.0 << R"(,"mono":1,"index":)" << i
-          << R"(,"frame_time":0,"detections":{"format":"terraclean-detections","version":1,)"
-          << R"("territory":{"circle":{"center":[0,0],"radius":0.5}},"objects":[{"id":"t1","position":[)"
-          << (out ? 0.6 : 0.2) << R"(,0],"radius":0.035,"inside":)" << (out ? "false" : "true")
-          << R"(}],"robot":{"pose":[0,0,0],"stale":false,"age":0},"robot_lost":false}})" << '\n';
+      write_frame(log, i, "t1", {i >= 20 ? 0.6 : 0.2, 0.0});
     }
     log << R"({"type":"operator","time":1.0,"mono":2,"action":"stop","client":"127.0.0.1:5"})" << '\n';
     log << R"({"type":"end","time":1.1,"mono":2,"outcome":"stopped_by_operator","reason":"STOP from 127.0.0.1:5",)"
@@ -133,16 +143,11 @@ TEST(RunReport, ReadsAControlLog) {
 /// 20, with `push_line` before frame 5 and `end_line` before frame 21.
 void write_log_with_push(const std::filesystem::path& path, const std::string& push_line, const std::string& end_line) {
   std::ofstream log(path);
-  log << R"({"type":"start","time":0,"mono":1,"scenario":"ring","camera":"c","robot":"udp://x:1","rate":30})" << '\n';
+  log << kStartLine << '\n';
   for (int i = 0; i < 30; ++i) {
     if (i == 5) log << push_line << '\n';
     if (i == 21) log << end_line << '\n';
-    const bool out = i >= 20;
-    log << R"({"type":"frame","time":)" << i / 30.0 << R"(,"mono":1,"index":)" << i
-        << R"(,"frame_time":0,"detections":{"format":"terraclean-detections","version":1,)"
-        << R"("territory":{"circle":{"center":[0,0],"radius":0.5}},"objects":[{"id":"can1","position":[)"
-        << (out ? 0.6 : 0.25) << R"(,0.1],"radius":0.035,"inside":)" << (out ? "false" : "true")
-        << R"(}],"robot":{"pose":[0,0,0],"stale":false,"age":0},"robot_lost":false}})" << '\n';
+    write_frame(log, i, "can1", {i >= 20 ? 0.6 : 0.25, 0.1});
   }
   log << R"({"type":"end","time":1.1,"mono":2,"outcome":"cleared","reason":"","stop_acknowledged":true})" << '\n';
 }
