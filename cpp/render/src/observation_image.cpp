@@ -104,52 +104,6 @@ void for_each_pixel(std::span<std::uint8_t> rgb, int width, const PixelBox& box,
   }
 }
 
-/// Calls paint(pixel, centre) for the pixels of `box` whose centres [px]
-/// lie in a rectangle centred on `centre` with half sides `half` along
-/// `axis` and across it (all in pixels), row by row: each row only over the
-/// columns the rectangle crosses, with a pixel to spare on either side, so
-/// that a thin or turned shape costs its area and not its bounding box's.
-template <class Paint>
-void for_each_pixel_in_rect(std::span<std::uint8_t> rgb, int width, const PixelBox& box, const Vec2& centre,
-                            const Vec2& axis, const Vec2& half, const Paint& paint) {
-  // |(q - centre) . axis| <= half.x and |cross(axis, q - centre)| <= half.y
-  // are, along a row, each an interval of x (or the whole row, or none).
-  constexpr double kFlat = 1e-9;
-  const auto interval = [](double slope, double offset, double limit, double& lo, double& hi) {
-    // |slope x + offset| <= limit
-    if (std::abs(slope) < kFlat) {
-      if (std::abs(offset) > limit) {
-        lo = 1.0;
-        hi = 0.0;
-      }
-      return;
-    }
-    double a = (-limit - offset) / slope;
-    double b = (limit - offset) / slope;
-    if (a > b) {
-      std::swap(a, b);
-    }
-    lo = std::max(lo, a);
-    hi = std::min(hi, b);
-  };
-  for (int y = box.y0; y < box.y1; ++y) {
-    const double dy = y + 0.5 - centre.y();
-    double lo = -1e9;
-    double hi = 1e9;
-    interval(axis.x(), dy * axis.y(), half.x(), lo, hi);
-    interval(-axis.y(), dy * axis.x(), half.y(), lo, hi);
-    if (lo > hi) {
-      continue;
-    }
-    const int x0 = std::max(box.x0, static_cast<int>(std::floor(centre.x() + lo - 0.5)) - 1);
-    const int x1 = std::min(box.x1, static_cast<int>(std::ceil(centre.x() + hi - 0.5)) + 2);
-    std::uint8_t* row = rgb.data() + static_cast<std::size_t>(y) * width * 3;
-    for (int x = x0; x < x1; ++x) {
-      paint(row + 3 * x, Vec2(x + 0.5, y + 0.5));
-    }
-  }
-}
-
 /// Signed distance [px] from `q` to a rectangle centred on `centre` with
 /// half sides `half` along `axis` and across it (all in pixels).
 inline double rect_distance(const Vec2& q, const Vec2& centre, const Vec2& axis, const Vec2& half) {
@@ -391,11 +345,10 @@ void ObservationImage::draw_objects(std::span<const ObjectPlacement> objects, st
       const Vec2 half = 0.5 * scale_ * shape.size;
       const Rgb fill = rgb(palette::kBox);
       const Rgb edge = rgb(palette::kBoxEdge);
-      const Vec2 reach(half_thin + 0.5, half_thin + 0.5);
-      for_each_pixel_in_rect(image, width_, around_rect(centre, axis, half, reach.x(), all), centre, axis,
-                             half + reach, [&](std::uint8_t* pixel, const Vec2& q) {
-                               paint_outlined(pixel, rect_distance(q, centre, axis, half), fill, edge, half_thin);
-                             });
+      for_each_pixel(image, width_, around_rect(centre, axis, half, half_thin + 0.5, all),
+                     [&](std::uint8_t* pixel, const Vec2& q) {
+                       paint_outlined(pixel, rect_distance(q, centre, axis, half), fill, edge, half_thin);
+                     });
       if (radius / shrink >= palette::kMinDashedRadiusPx) {
         ring(image, width_, all, centre, radius, 1.0 * shrink, palette::dash_count(radius / shrink, 1), edge);
       }
@@ -421,9 +374,8 @@ void ObservationImage::draw_robot(const scenario::Pose& robot, std::span<std::ui
   const Vec2 half = 0.5 * scale_ * Vec2(footprint_.length, footprint_.width);
   const Rgb body = rgb(palette::kRobot);
   const Rgb body_edge = rgb(palette::kRobotEdge);
-  const Vec2 edge_reach(half_thin + 0.5, half_thin + 0.5);
-  for_each_pixel_in_rect(image, width_, around_rect(centre, axis, half, edge_reach.x(), all), centre, axis,
-                         half + edge_reach, [&](std::uint8_t* pixel, const Vec2& q) {
+  for_each_pixel(image, width_, around_rect(centre, axis, half, half_thin + 0.5, all),
+                 [&](std::uint8_t* pixel, const Vec2& q) {
     paint_outlined(pixel, rect_distance(q, centre, axis, half), body, body_edge, half_thin);
   });
 
@@ -442,15 +394,8 @@ void ObservationImage::draw_robot(const scenario::Pose& robot, std::span<std::ui
   const Rgb heading = rgb(palette::kHeading);
   const Vec2 low = centre.cwiseMin(tip);
   const Vec2 high = centre.cwiseMax(tip);
-  // The arrow lies in a rectangle from half a shaft behind the centre to the
-  // tip, as wide as the head; a pixel and a half to spare covers the
-  // coverage's half pixel and the head's sharp corners.
-  const double arrow_reach = std::max(shaft_half, 0.6 * head) + 0.5;
-  const double behind = shaft_half + 1.5;
-  const double ahead = reach + 1.5;
-  for_each_pixel_in_rect(image, width_, around(low, high, arrow_reach, all),
-                         centre + 0.5 * (ahead - behind) * axis, axis,
-                         Vec2(0.5 * (ahead + behind), arrow_reach + 1.0), [&](std::uint8_t* pixel, const Vec2& q) {
+  for_each_pixel(image, width_, around(low, high, std::max(shaft_half, 0.6 * head) + 0.5, all),
+                 [&](std::uint8_t* pixel, const Vec2& q) {
     const double shaft = segment_distance(q, centre, shaft_end) - shaft_half;
     const double sd = std::min(shaft, triangle.distance(q));
     blend(pixel, heading, coverage(sd));
